@@ -5,6 +5,7 @@ run:
   - ch3_critical_line
   - ch3_repeated_static
   - val_sphere_on_flat
+  - val_sphere_on_flat_3d
   - val_pin_on_flat
   - val_kogut_etsion
   - ch4_giwm_hegadekatte

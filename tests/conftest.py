@@ -77,4 +77,4 @@ def full_results(tmp_path_factory) -> Results:
     """The validation scenarios at their default (full) resolution."""
     folder = tmp_path_factory.mktemp("full")
     return _checked_run(folder, ["ch3_hertz_line", "ch3_critical_line", "val_sphere_on_flat",
-                                 "val_pin_on_flat", "val_kogut_etsion"], "full")
+                                 "val_sphere_on_flat_3d", "val_pin_on_flat", "val_kogut_etsion"], "full")

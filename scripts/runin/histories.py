@@ -39,14 +39,26 @@ def read_surfaces(run_dir: Path) -> dict[int, pd.DataFrame]:
     return {int(s): read_surface(Path(run_dir) / f"surface_{int(s):04d}.txt") for s in steps}
 
 
+def read_surface_3d(path: Path) -> pd.DataFrame:
+    """Every surface DOF of one step of a 3D run: x_mm, y_mm, z0_mm, ux_mm, uy_mm, uz_mm,
+    gap_mm, p_MPa, active."""
+    return pd.read_csv(path, sep=r"\s+")
+
+
 def read_surface(path: Path) -> pd.DataFrame:
-    """Surface DOFs of one step, sorted by x: x_mm, y0_mm, ux_mm, uy_mm, gap_mm, p_MPa, active.
+    """Surface DOFs of one step along x, sorted by x: x_mm, y0_mm, ux_mm, uy_mm, gap_mm,
+    p_MPa, active (y the normal). A 3D surface gives its cut by the symmetry plane y = 0,
+    in the same columns.
 
     The solver leaves the pressure undefined (-1) at a DOF of zero boundary weight, the
     vertex on the axis of an axisymmetric body; there p is extrapolated from the next two
     nodes with p = p0 + c x^2 (a pressure symmetric about the axis).
     """
-    frame = pd.read_csv(path, sep=r"\s+").sort_values("x_mm", kind="stable").reset_index(drop=True)
+    frame = pd.read_csv(path, sep=r"\s+")
+    if "z0_mm" in frame.columns:
+        frame = frame[frame["y_mm"].abs() <= 1e-12].drop(columns=["y_mm", "uy_mm"]).rename(
+            columns={"z0_mm": "y0_mm", "uz_mm": "uy_mm"})
+    frame = frame.sort_values("x_mm", kind="stable").reset_index(drop=True)
     p = frame["p_MPa"].to_numpy(copy=True)
     x = frame["x_mm"].to_numpy()
     for i in np.flatnonzero(p < 0):
@@ -79,13 +91,29 @@ def contact_edge(x: np.ndarray, p: np.ndarray, active: np.ndarray) -> float:
     return float(min(max(root, x[last]), x[last] + spacing))
 
 
+def hertz_fit(surface: pd.DataFrame) -> tuple[float, float]:
+    """(p0 [MPa], a [mm]) of the Hertz distribution p = p0 sqrt(1 - r^2/a^2) that fits the
+    nodal pressures of a 3D surface best: least squares of p^2 = p0^2 - (p0/a)^2 r^2 over
+    the active DOFs, r the distance from the origin (Johnson 1985, eq. 3.39). Nodal values
+    of an unstructured surface scatter by a few per cent about the distribution; the fit
+    averages the scatter out. (nan, nan) with fewer than three active DOFs."""
+    active = surface[surface["active"] > 0.5]
+    if len(active) < 3:
+        return math.nan, math.nan
+    r2 = (active["x_mm"] ** 2 + active["y_mm"] ** 2).to_numpy()
+    (c0, c1), *_ = np.linalg.lstsq(np.c_[np.ones_like(r2), r2], active["p_MPa"].to_numpy() ** 2, rcond=None)
+    if c0 <= 0 or c1 >= 0:
+        return math.nan, math.nan
+    return float(np.sqrt(c0)), float(np.sqrt(-c0 / c1))
+
+
 def step_history(run_dir: Path, dimension: str, surfaces: dict[int, pd.DataFrame] | None = None) -> pd.DataFrame:
     """One row per load step (CONTRACT history.csv), the first row the unloaded initial state.
 
     `surfaces` (from read_surfaces) saves reading the surface files again."""
     steps = pd.read_csv(run_dir / "steps.tsv", sep="\t")
     surfaces = surfaces if surfaces is not None else read_surfaces(run_dir)
-    line = dimension == "plane_strain"
+    line, solid = dimension == "plane_strain", dimension == "3d"
     force_col = force_column(dimension)
     rows = [{"step": 0, "pass": 1, force_col: 0.0, "interference_um": 0.0, "max_pressure_MPa": 0.0,
              "mean_pressure_MPa": 0.0, "max_von_mises_MPa": 0.0, "max_equivalent_plastic_strain": 0.0,
@@ -107,6 +135,10 @@ def step_history(run_dir: Path, dimension: str, surfaces: dict[int, pd.DataFrame
                "penetration_um": 1e3 * float(s["penetration_mm"]),
                "force_balance_error": abs(float(s["support_force"]) - force) / abs(force) if force else 0.0,
                "newton_iterations": int(s["iterations"])}
+        if solid:  # the maximum over the whole surface; the Hertz fit of its nodal pressures
+            full = read_surface_3d(run_dir / f"surface_{int(s['step']):04d}.txt")
+            row["max_pressure_MPa"] = float(full["p_MPa"].max())
+            row["fitted_max_pressure_MPa"], row["fitted_contact_radius_mm"] = hertz_fit(full)
         if line:
             row["contact_half_width_mm"] = edge
             row["mean_pressure_MPa"] = force / (2.0 * edge) if edge > 0 else 0.0

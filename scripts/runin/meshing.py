@@ -1,9 +1,11 @@
 """Meshes of the deformable body with the gmsh Python API.
 
-The body is a 2D region x in [x_min, x_max], y in [-depth, y_top(x)] (plane strain, or the
-r-z half plane in axisymmetry with the axis at x = 0). Its top is the contact surface,
-refined to `h_contact` inside the contact zone and graded to `h_far` away from it.
-Lengths in mm. Boundary labels are shared with freefem/include/kinematics.idp.
+2D: the body is a region x in [x_min, x_max], y in [-depth, y_top(x)] (plane strain, or the
+r-z half plane in axisymmetry with the axis at x = 0). 3D: a block x in [x_min, x_max],
+y in [0, y_max], z in [-depth, 0], cut by the symmetry plane y = 0 (and x = 0 when x_min = 0).
+The top is the contact surface, refined to `h_contact` inside the contact zone and graded to
+`h_far` away from it. Lengths in mm. Boundary labels are shared with
+freefem/include/kinematics.idp and kinematics3d.idp.
 """
 from __future__ import annotations
 
@@ -13,7 +15,7 @@ from typing import Callable, Optional
 
 import numpy as np
 
-LABEL_CONTACT, LABEL_BOTTOM, LABEL_SIDE, LABEL_AXIS = 1, 2, 3, 4
+LABEL_CONTACT, LABEL_BOTTOM, LABEL_SIDE, LABEL_AXIS, LABEL_SYMMETRY_Y = 1, 2, 3, 4, 5
 
 
 @dataclass(frozen=True)
@@ -34,8 +36,25 @@ class BodyMeshSpec:
 @dataclass(frozen=True)
 class MeshStats:
     nodes: int
-    triangles: int
-    min_quality: float  # smallest gmsh SICN quality of a triangle (1 = equilateral)
+    triangles: int  # elements of the mesh: triangles in 2D, tetrahedra in 3D
+    min_quality: float  # smallest gmsh SICN quality of an element (1 = equilateral)
+
+
+@dataclass(frozen=True)
+class BlockMeshSpec:
+    """Geometry and sizes of a 3D block mesh (all lengths in mm); the fine zone is the box
+    zone_x x [0, zone_y] x [-zone_depth, 0] under the contact surface."""
+
+    x_min: float  # 0: symmetry plane x = 0 (a quarter model); < 0: a half model
+    x_max: float
+    y_max: float
+    depth: float
+    zone_x: tuple[float, float]
+    zone_y: float
+    h_contact: float
+    h_far: float
+    zone_depth: float
+    grading: float = 0.25
 
 
 def top_points(spec: BodyMeshSpec, profile: Optional[Callable[[np.ndarray], np.ndarray]]):
@@ -105,18 +124,68 @@ def build_body_mesh(path: Path, spec: BodyMeshSpec,
         field.setNumber(thr, "DistMin", spec.zone_depth)
         field.setNumber(thr, "DistMax", spec.zone_depth + (spec.h_far - spec.h_contact) / spec.grading)
         field.setAsBackgroundMesh(thr)
-        for name, value in (("Mesh.MeshSizeExtendFromBoundary", 0), ("Mesh.MeshSizeFromPoints", 0),
-                            ("Mesh.MeshSizeFromCurvature", 0), ("Mesh.Algorithm", 6),
-                            ("Mesh.MshFileVersion", 2.2), ("General.NumThreads", 1)):
-            gmsh.option.setNumber(name, value)
-        gmsh.model.mesh.generate(2)
-        _, tags, _ = gmsh.model.mesh.getNodes()
-        elem_types, elem_tags, _ = gmsh.model.mesh.getElements(2)
-        triangles = [t for et, t in zip(elem_types, elem_tags) if et == 2]
-        tri_tags = np.concatenate(triangles) if triangles else np.array([], dtype=int)
-        quality = gmsh.model.mesh.getElementQualities(tri_tags, "minSICN") if len(tri_tags) else [0.0]
-        path.parent.mkdir(parents=True, exist_ok=True)
-        gmsh.write(str(path))
-        return MeshStats(nodes=len(np.unique(tags)), triangles=len(tri_tags), min_quality=float(np.min(quality)))
+        return _generate(2, 2, path)
+    finally:
+        gmsh.finalize()
+
+
+def _generate(dim: int, element_type: int, path: Path) -> MeshStats:
+    """Mesh the gmsh model in `dim`, write it to `path` (MSH 2.2) and return its statistics."""
+    import gmsh
+
+    for name, value in (("Mesh.MeshSizeExtendFromBoundary", 0), ("Mesh.MeshSizeFromPoints", 0),
+                        ("Mesh.MeshSizeFromCurvature", 0), ("Mesh.Algorithm", 6), ("Mesh.Algorithm3D", 1),
+                        ("Mesh.MshFileVersion", 2.2), ("General.NumThreads", 1)):
+        gmsh.option.setNumber(name, value)
+    gmsh.model.mesh.generate(dim)
+    _, tags, _ = gmsh.model.mesh.getNodes()
+    elem_types, elem_tags, _ = gmsh.model.mesh.getElements(dim)
+    chosen = [t for et, t in zip(elem_types, elem_tags) if et == element_type]
+    elements = np.concatenate(chosen) if chosen else np.array([], dtype=int)
+    quality = gmsh.model.mesh.getElementQualities(elements, "minSICN") if len(elements) else [0.0]
+    path.parent.mkdir(parents=True, exist_ok=True)
+    gmsh.write(str(path))
+    return MeshStats(nodes=len(np.unique(tags)), triangles=len(elements), min_quality=float(np.min(quality)))
+
+
+def build_block_mesh(path: Path, spec: BlockMeshSpec) -> MeshStats:
+    """Write an MSH 2.2 tetrahedral mesh of the 3D block to `path`; flat top z = 0."""
+    import gmsh
+
+    gmsh.initialize(["-noenv"], readConfigFiles=False)
+    try:
+        gmsh.option.setNumber("General.Terminal", 0)
+        gmsh.model.add("block")
+        occ = gmsh.model.occ
+        volume = occ.addBox(spec.x_min, 0.0, -spec.depth, spec.x_max - spec.x_min, spec.y_max, spec.depth)
+        occ.synchronize()
+        faces = {"top": [], "bottom": [], "axis": [], "symmetry_y": [], "side": []}
+        tol = 1e-5 * max(spec.x_max - spec.x_min, spec.y_max, spec.depth)  # OCC boxes are padded
+        for _, tag in gmsh.model.getBoundary([(3, volume)], oriented=False):
+            x0, y0, z0, x1, y1, z1 = gmsh.model.getBoundingBox(2, tag)
+            if abs(z0) < tol and abs(z1) < tol:
+                faces["top"].append(tag)
+            elif abs(z1 + spec.depth) < tol:
+                faces["bottom"].append(tag)
+            elif abs(y1) < tol:
+                faces["symmetry_y"].append(tag)
+            elif spec.x_min == 0.0 and abs(x1) < tol:
+                faces["axis"].append(tag)
+            else:
+                faces["side"].append(tag)
+        for key, label in (("top", LABEL_CONTACT), ("bottom", LABEL_BOTTOM), ("side", LABEL_SIDE),
+                           ("axis", LABEL_AXIS), ("symmetry_y", LABEL_SYMMETRY_Y)):
+            if faces[key]:
+                gmsh.model.addPhysicalGroup(2, faces[key], label)
+        gmsh.model.addPhysicalGroup(3, [volume], 1)
+        field = gmsh.model.mesh.field
+        box = field.add("Box")
+        for name, value in (("VIn", spec.h_contact), ("VOut", spec.h_far),
+                            ("XMin", spec.zone_x[0]), ("XMax", spec.zone_x[1]), ("YMin", -spec.zone_y),
+                            ("YMax", spec.zone_y), ("ZMin", -spec.zone_depth), ("ZMax", spec.zone_depth),
+                            ("Thickness", (spec.h_far - spec.h_contact) / spec.grading)):
+            field.setNumber(box, name, value)
+        field.setAsBackgroundMesh(box)
+        return _generate(3, 4, path)
     finally:
         gmsh.finalize()

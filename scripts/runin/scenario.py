@@ -239,9 +239,9 @@ def _static_defaults(name: str, case: dict, profile: str) -> dict:
     geometry = case["geometry"]
     kind = geometry["kind"]
     allowed = {"plane_strain": {"cylinder_on_flat", "pin_on_flat"},
-               "axisymmetric": {"sphere_on_flat", "pin_on_flat"}}
+               "axisymmetric": {"sphere_on_flat", "pin_on_flat"}, "3d": {"sphere_on_flat"}}
     if dimension not in allowed:
-        raise ScenarioError(name, "dimension", dimension, "static_contact runs in plane_strain or axisymmetric")
+        raise ScenarioError(name, "dimension", dimension, "static_contact runs in plane_strain, axisymmetric or 3d")
     if kind not in allowed[dimension]:
         raise ScenarioError(name, "geometry.kind", kind, f"expected one of {sorted(allowed[dimension])} in {dimension}")
     if "radius" not in geometry:
@@ -308,8 +308,10 @@ def _static_defaults(name: str, case: dict, profile: str) -> dict:
         geometry.setdefault("width", min(span, 0.5 * R) * (1 if dimension == "axisymmetric" else 2))
         geometry.setdefault("depth", min(span, R))
     else:
-        geometry.setdefault("width", span * (2 if line else 1))
-        geometry.setdefault("depth", span)
+        # 3D: a quarter block, graded sooner (the element count grows with the cube of the span).
+        solid = dimension == "3d"
+        geometry.setdefault("width", span * (2 if line else 1) * (0.75 if solid else 1))
+        geometry.setdefault("depth", span * (0.75 if solid else 1))
     half_width = geometry["width"] / 2 if line else geometry["width"]
     if mesh["zone_half_width"] >= half_width:
         raise ScenarioError(name, "geometry.width", geometry["width"],

@@ -1,6 +1,6 @@
 """Static contact: load-unload cycles of a rigid counterface on an elastic-plastic body.
 
-One FreeFEM run (freefem/contact2d.edp) carries a whole program of load steps: per cycle,
+One FreeFEM run (freefem/contact2d.edp, or contact3d.edp in 3D) carries a whole program of load steps: per cycle,
 `load_steps` increments to the peak approach or force, `unload_steps` decrements, and a
 lift-off step that leaves the residual (unloaded) state. Plastic state carries over.
 """
@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from .freefem import run as run_freefem
-from .meshing import BodyMeshSpec, build_body_mesh
+from .meshing import BlockMeshSpec, BodyMeshSpec, build_block_mesh, build_body_mesh
 
 CONTROL_CODES = {"displacement": 0, "force": 1, "lift_off": 2}
 
@@ -58,6 +58,27 @@ def mesh_spec(case: dict, contact_size: float | None = None) -> BodyMeshSpec:
                         grading=mesh["grading"], axis=True)
 
 
+def block_spec(case: dict, contact_size: float | None = None) -> BlockMeshSpec:
+    """Quarter block (symmetry planes x = 0 and y = 0) of a 3D static case."""
+    geometry, mesh = case["geometry"], case["mesh"]
+    h = contact_size or mesh["contact_size"]
+    zone = min(max(mesh["zone_half_width"], h), 0.5 * geometry["width"])
+    return BlockMeshSpec(x_min=0.0, x_max=geometry["width"], y_max=geometry["width"], depth=geometry["depth"],
+                         zone_x=(0.0, zone), zone_y=zone, h_contact=h, h_far=max(mesh["far_size"], h),
+                         zone_depth=mesh["zone_depth"], grading=mesh["grading"])
+
+
+def build_mesh(case: dict, derived: dict, path: Path, contact_size: float | None = None):
+    """The body's mesh for the scenario's dimension; returns its MeshStats."""
+    if case["dimension"] == "3d":
+        return build_block_mesh(path, block_spec(case, contact_size))
+    return build_body_mesh(path, mesh_spec(case, contact_size), body_profile(case, derived))
+
+
+def solver_script(case: dict) -> str:
+    return "contact3d.edp" if case["dimension"] == "3d" else "contact2d.edp"
+
+
 def program(case: dict, derived: dict, control: str, peak: float) -> list[Step]:
     """Load steps of every cycle: ramp to `peak`, ramp down, lift off."""
     solver = case["solver"]
@@ -94,7 +115,7 @@ def solver_options(case: dict, derived: dict, workdir: Path) -> dict:
     options = {
         "mesh": workdir / "mesh.msh", "program": workdir / "program.txt", "out": workdir,
         "axi": int(case["dimension"] == "axisymmetric"),
-        "mirror": int(case["dimension"] == "plane_strain"),
+        "mirror": {"plane_strain": 1, "axisymmetric": 0, "3d": 2}[case["dimension"]],
         "E": derived["body_modulus"], "nu": case["material"]["nu"],
         "cf": 0 if pin else 1, "cfR": case["geometry"]["radius"], "cfX": 0.0,
         "body": 1 if pin else 0, "bodyR": case["geometry"]["radius"],
@@ -121,10 +142,10 @@ def solve(case: dict, derived: dict, workdir: Path, control: str, peak: float,
     """
     workdir.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
-    stats = build_body_mesh(workdir / "mesh.msh", mesh_spec(case, contact_size), body_profile(case, derived))
+    stats = build_mesh(case, derived, workdir / "mesh.msh", contact_size)
     meshing = time.perf_counter() - t0
     write_program(program(case, derived, control, peak), workdir / "program.txt")
-    freefem = run_freefem("contact2d.edp", solver_options(case, derived, workdir), log or workdir / "freefem.log")
+    freefem = run_freefem(solver_script(case), solver_options(case, derived, workdir), log or workdir / "freefem.log")
     return {"meshing": meshing, "freefem": freefem, "solves": 1,
             "mesh_triangles": stats.triangles, "mesh_min_quality": stats.min_quality, "control": control}
 

@@ -246,6 +246,9 @@ def static_metrics(case: dict, derived: dict, history: pd.DataFrame) -> dict:
     }
     if not line:
         metrics["contact_area_mm2"] = float(peak["contact_area_mm2"])
+    if "fitted_max_pressure_MPa" in peak:  # 3D: the Hertz fit of the nodal pressures
+        metrics["fitted_max_pressure_MPa"] = float(peak["fitted_max_pressure_MPa"])
+        metrics["fitted_contact_radius_mm"] = float(peak["fitted_contact_radius_mm"])
     Y = case["material"].get("yield_stress")
     if Y is not None:
         metrics["yield_stress_MPa"] = Y

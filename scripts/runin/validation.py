@@ -30,6 +30,12 @@ STATIC_CHECKS = {
         Check("max. pressure p0 (MPa)", "max_pressure_MPa", "hertz_max_pressure_MPa", HERTZ, 0.02),
         Check("contact radius a (mm)", "contact_radius_mm", "hertz_contact_radius_mm", HERTZ, 0.02),
     ],
+    "val_sphere_on_flat_3d": [
+        Check("max. pressure p0, Hertz fit of the nodal pressures (MPa)", "fitted_max_pressure_MPa",
+              "hertz_max_pressure_MPa", HERTZ, 0.03),
+        Check("contact radius a, Hertz fit (mm)", "fitted_contact_radius_mm", "hertz_contact_radius_mm", HERTZ, 0.03),
+        Check("contact radius a, edge on the x axis (mm)", "contact_radius_mm", "hertz_contact_radius_mm", HERTZ, 0.03),
+    ],
     "val_pin_on_flat": [
         Check("max. pressure p0 (MPa)", "max_pressure_MPa", "hertz_max_pressure_MPa", HERTZ, 0.02),
         Check("contact radius a (mm)", "contact_radius_mm", "hertz_contact_radius_mm", HERTZ, 0.02),
