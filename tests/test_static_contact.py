@@ -67,7 +67,6 @@ def test_3d_plastic_solve_agrees_with_the_axisymmetric_one(tmp_path):
     axisymmetric one, coarse meshes (4 elements per contact radius)."""
     from runin import histories, static_contact, summary
     from runin import scenario as scn
-
     results = {}
     for dimension in ("axisymmetric", "3d"):
         raw = {"model": "static_contact", "dimension": dimension,
