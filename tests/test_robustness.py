@@ -8,6 +8,8 @@ import sys
 import time
 
 import hypothesis.strategies as st
+import numpy as np
+import pandas as pd
 import pytest
 import yaml
 from hypothesis import assume, given, settings
@@ -75,6 +77,35 @@ def test_killed_wear_loop_resumes_to_the_same_numbers(quick_results, tmp_path):
     assert (wear / "block_02" / "rows.csv").read_bytes() == kept
     for csv in ("history.csv", "pressure.csv", "profiles.csv"):
         assert filecmp.cmp(tmp_path / name / csv, quick_results.path(name, csv), shallow=False), csv
+
+
+def test_killed_rolling_run_resumes_to_the_same_numbers(quick_results, tmp_path):
+    """SIGKILL the workflow while user_rolling's passes are being rolled (its only FreeFEM job,
+    after ten steps), start it again: the killed job's output is not taken as complete, it
+    is redone, and the CSVs equal those of the uninterrupted run to 1e-10 relative."""
+    name = "user_rolling"
+    command = [sys.executable, "-m", "snakemake", "--cores", "1", "--nolock", "--configfile",
+               str(quick_results.folder / "extra.yaml"), "--config", "profile=quick", f"results={tmp_path}",
+               f"run=[{name}]"]
+    process = subprocess.Popen(command, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                               stdin=subprocess.DEVNULL, start_new_session=True)
+    run = tmp_path / name / "work" / "rolling"
+    deadline = time.time() + 300
+    while not (run / "surface_0010.txt").exists() and time.time() < deadline and process.poll() is None:
+        time.sleep(0.1)
+    assert process.poll() is None, "the run ended before it could be killed"
+    os.killpg(process.pid, signal.SIGKILL)
+    process.wait()
+    assert not (tmp_path / name / "summary.json").exists()
+    assert not (tmp_path / name / "work" / "timing_rolling.json").exists()
+    done = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, stdin=subprocess.DEVNULL)
+    assert done.returncode == 0, done.stderr[-3000:]
+    for csv in ("history.csv", "profiles.csv"):
+        resumed, reference = pd.read_csv(tmp_path / name / csv), pd.read_csv(quick_results.path(name, csv))
+        assert list(resumed.columns) == list(reference.columns) and len(resumed) == len(reference)
+        numeric = reference.select_dtypes("number").columns
+        np.testing.assert_allclose(resumed[numeric].to_numpy(float), reference[numeric].to_numpy(float),
+                                   rtol=1e-10, atol=1e-14, equal_nan=True, err_msg=csv)
 
 
 BAD_VALUES = st.sampled_from(["", "abc", "12 kg", "-3 GPa", "0 mm", "1e999 MPa", "nan MPa", "5 s",

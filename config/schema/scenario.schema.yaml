@@ -25,12 +25,21 @@ $defs:
           radius: {$ref: "#/$defs/quantity"}
           height: {$ref: "#/$defs/quantity"}
           pitch: {$ref: "#/$defs/quantity"}
+          # synthetic: Ra or Rq; Gaussian (correlation_length) or self-affine (hurst,
+          # long_cutoff); the seed of the random generator (same seed, same surface)
           Ra: {$ref: "#/$defs/quantity"}
+          Rq: {$ref: "#/$defs/quantity"}
           correlation_length: {$ref: "#/$defs/quantity"}
+          hurst: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+          long_cutoff: {$ref: "#/$defs/quantity"}
           seed: {type: integer, minimum: 0}
           summit_radius: {$ref: "#/$defs/quantity"}
           summit_density: {$ref: "#/$defs/quantity"}
+          # file: a height map, plain text grid (with its spacing and height unit) or an
+          # instrument format read by SurfaceTopography
           path: {type: string, minLength: 1}
+          spacing: {$ref: "#/$defs/quantity"}
+          height_unit: {enum: [m, mm, um, nm]}
   elastic:
     type: object
     additionalProperties: false

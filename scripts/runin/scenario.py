@@ -38,7 +38,8 @@ QUANTITY_KINDS = {
     "lubricant.roelands_reference_pressure": "stress", "lubricant.roelands_limit_viscosity": "viscosity",
     "roughness.Ra": "length", "roughness.summit_radius": "length", "roughness.summit_density": "areal_density",
     "counter_roughness.Ra": "length", "roughness.radius": "length", "roughness.height": "length",
-    "roughness.pitch": "length", "roughness.correlation_length": "length",
+    "roughness.pitch": "length", "roughness.correlation_length": "length", "roughness.Rq": "length",
+    "roughness.long_cutoff": "length", "roughness.spacing": "length",
     "mesh.contact_size": "length", "mesh.far_size": "length", "mesh.zone_half_width": "length",
     "mesh.zone_depth": "length", "output.depth_line": "length",
 }
@@ -50,6 +51,7 @@ POSITIVE = {"geometry.radius", "geometry.radius_y", "geometry.counter_radius", "
             "lubricant.roelands_reference_pressure", "lubricant.roelands_limit_viscosity", "roughness.Ra",
             "roughness.summit_radius", "roughness.summit_density", "counter_roughness.Ra", "motion.duration",
             "roughness.radius", "roughness.height", "roughness.pitch", "roughness.correlation_length",
+            "roughness.Rq", "roughness.long_cutoff", "roughness.spacing",
             "motion.rotation_time", "motion.revolutions"}
 
 #: Resolution of the two profiles: elements per contact half width, load steps of plastic runs.
@@ -235,6 +237,9 @@ def _hardening_table(name: str, case: dict) -> tuple[list[list[float]], float] |
 
 def _static_defaults(name: str, case: dict, profile: str) -> dict:
     """Defaults of a static_contact scenario; returns the derived analytic values (solver units)."""
+    if case["model"] == "static_contact" and case.get("roughness", "none") != "none":
+        raise ScenarioError(name, "roughness", case["roughness"],
+                            "not implemented in this version: static_contact presses smooth bodies")
     dimension = case.get("dimension")
     geometry = case["geometry"]
     kind = geometry["kind"]
@@ -334,6 +339,57 @@ def _static_defaults(name: str, case: dict, profile: str) -> dict:
 
 
 PROFILE_KEYS = ("counterface_profile", "body_profile")
+
+
+#: Height-map files read as plain text grids (others go to SurfaceTopography's readers).
+TEXT_GRIDS = {".txt", ".csv", ".dat", ".asc", ".xyz"}
+
+
+def check_roughness(name: str, case: dict, key: str = "roughness") -> None:
+    """Refuse a roughness block that cannot make a surface, naming the key: an artificial
+    surface needs radius, height and pitch; a synthetic one Ra or Rq, correlation_length or
+    hurst and a seed (the statistical lubricated model needs no seed: it generates no
+    surface); a file must exist and hold a height map (plain grids also their spacing)."""
+    from . import roughness as rough
+
+    spec = case.get(key, "none")
+    if spec == "none":
+        return
+    kind = spec["kind"]
+    if kind == "artificial":
+        for part in ("radius", "height", "pitch"):
+            _required(name, case, f"{key}.{part}", "'0.2 mm'")
+        try:
+            rough.asperity_rows((4, 1), spec["pitch"] / 4, spec["radius"], spec["height"], spec["pitch"],
+                                spec.get("shape", "spherical"))
+        except rough.RoughnessError as error:
+            raise ScenarioError(name, key, spec, str(error)) from None
+    elif kind == "synthetic":
+        if ("Ra" in spec) == ("Rq" in spec):
+            raise ScenarioError(name, f"{key}.Ra", spec.get("Ra"), "expected exactly one of Ra and Rq (a length)")
+        if case["model"] != "lubricated_running_in":
+            if ("correlation_length" in spec) == ("hurst" in spec):
+                raise ScenarioError(name, f"{key}.correlation_length", spec.get("correlation_length"),
+                                    "expected exactly one of correlation_length (Gaussian, a length) and hurst "
+                                    "(self-affine, in (0, 1))")
+            if "hurst" in spec and not 0.0 < float(spec["hurst"]) < 1.0:
+                raise ScenarioError(name, f"{key}.hurst", spec["hurst"], "expected a Hurst exponent in (0, 1)")
+            if "seed" not in spec:
+                raise ScenarioError(name, f"{key}.seed", None, "required: a synthetic surface is drawn from its seed")
+    elif kind == "file":
+        if "path" not in spec:
+            raise ScenarioError(name, f"{key}.path", None, "required: the height map file")
+        path = Path(spec["path"]) if Path(spec["path"]).is_absolute() else ROOT / spec["path"]
+        try:
+            if path.suffix.lower() in TEXT_GRIDS:
+                if "spacing" not in spec:
+                    raise ScenarioError(name, f"{key}.spacing", None,
+                                        "required for a plain text height map: its grid spacing (a length)")
+                rough.read_grid(path, spec["spacing"], spec.get("height_unit", "um"))
+            else:
+                rough.read_instrument(path)
+        except rough.RoughnessError as error:
+            raise ScenarioError(name, f"{key}.path", spec["path"], f"expected a height map: {error}") from None
 
 
 def read_profile(name: str, key: str, path_text: str):
@@ -551,6 +607,8 @@ def resolve(name: str, raw: dict, profile: str = "full") -> tuple[dict, dict]:
                 "rolling_contact": _rolling_defaults,
                 "lubricated_running_in": _lubricated_defaults,
                 "sliding_wear": _sliding_defaults}
+    for key in ("roughness", "counter_roughness"):
+        check_roughness(name, case, key)
     derived = defaults.get(model, _static_defaults)(name, case, profile)
     for key in PROFILE_KEYS:
         if key in case["geometry"]:
