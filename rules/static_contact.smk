@@ -209,6 +209,7 @@ rule validation_table:
     input:
         summaries=expand(f"{RESULTS}/{{name}}/summary.json", name=RUN),
         sweeps=expand(f"{RESULTS}/{{name}}/sweep_validation.csv", name=sweeps_of("static_contact")),
+        checks=f"{RESULTS}/model_checks.csv",
     output:
         table=f"{RESULTS}/validation.csv",
         html=report(f"{RESULTS}/validation.html", caption="../report/validation.rst", category="Validation"),

@@ -2,8 +2,6 @@
 import json
 from pathlib import Path
 
-import pandas as pd
-
 from runin import provenance, sliding_wear, summary
 from runin import scenario as scn
 

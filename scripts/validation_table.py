@@ -1,4 +1,4 @@
-"""Snakemake job: the validation table of every scenario run (CSV and an HTML table)."""
+"""Snakemake job: the validation table of every scenario run and of the model checks (CSV and HTML)."""
 import json
 from pathlib import Path
 
@@ -12,8 +12,9 @@ for path in snakemake.input.summaries:
     rows += validation.static_rows(summary["scenario"], summary["metrics"])
 for path in snakemake.input.sweeps:
     rows += validation.sweep_rows(Path(path).parent.name, pd.read_csv(path))
-table = pd.DataFrame(rows, columns=["scenario", "quantity", "pipeline", "reference", "source", "error",
-                                    "tolerance", "pass"])
+table = pd.concat([pd.DataFrame(rows, columns=validation.COLUMNS),
+                   pd.read_csv(snakemake.input.checks)[validation.COLUMNS]], ignore_index=True)
 table.to_csv(snakemake.output.table, index=False)
-html = table.assign(error=table["error"].map("{:+.3%}".format), tolerance=table["tolerance"].map("{:.0%}".format))
+html = table.assign(error=table["error"].map(lambda e: "" if pd.isna(e) else f"{e:+.3%}"),
+                    tolerance=table["tolerance"].map(lambda t: "" if pd.isna(t) else f"{t:.3g}"))
 Path(snakemake.output.html).write_text(html.to_html(index=False, float_format="{:.6g}".format))

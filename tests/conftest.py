@@ -61,7 +61,7 @@ def quick_results(tmp_path_factory) -> Results:
     """The static scenarios at the quick profile, plus a minimal user scenario."""
     folder = tmp_path_factory.mktemp("quick")
     extra = folder / "extra.yaml"
-    from test_rolling import johnson_case
+    from runin.checks import johnson_case
 
     extra.write_text(yaml.safe_dump({"scenarios": {"user_minimal": MINIMAL_SCENARIO,
                                                    "wear_half_steps": half_wear_steps(),

@@ -1,4 +1,4 @@
-"""Closed forms against the numbers printed by the thesis and the textbook."""
+"""Identities of the closed forms (their printed values are model checks)."""
 import pytest
 
 from runin import analytic
@@ -6,17 +6,9 @@ from runin import analytic
 E_STAR_AL = analytic.contact_modulus(70e3, 0.32)
 
 
-def test_hertz_line_matches_textbook_values():
-    hz = analytic.hertz_line(27.0, 4.76, E_STAR_AL, 0.32)
-    assert hz.half_width == pytest.approx(0.04581, rel=1e-3)
-    assert hz.max_pressure == pytest.approx(375.2, rel=1e-3)
-
-
-def test_green_critical_values_match_thesis_table_3_2():
+def test_at_green_critical_force_the_hertz_width_is_b_c_and_von_mises_is_yield():
+    """(The printed values of Table 3.2 are model checks: tests/test_model_checks.py.)"""
     green = analytic.green_line_critical(4.76, E_STAR_AL, 0.32, 270.0)
-    assert green.interference == pytest.approx(1.98e-3, rel=5e-3)  # eq. 3.1: 1.98 um
-    assert green.half_width == pytest.approx(0.0599, rel=5e-3)  # eq. 3.2: 0.0599 mm
-    # At F_c the Hertz half width is b_c and p0 = C sigma_Y.
     hz = analytic.hertz_line(green.force_per_length, 4.76, E_STAR_AL, 0.32)
     assert hz.half_width == pytest.approx(green.half_width, rel=1e-12)
     assert hz.max_von_mises == pytest.approx(270.0, rel=1e-12)

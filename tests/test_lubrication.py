@@ -1,11 +1,7 @@
 """The load-sharing model of lubricated running-in (thesis eq. 2.18-2.21, section 5.5)."""
-import math
-from dataclasses import replace
-
 import numpy as np
 import pandas as pd
 import pytest
-from scipy.integrate import quad
 
 from runin import lubrication as lub
 from runin import scenario as scn
@@ -25,39 +21,8 @@ def test_zmc_laws_are_continuous_at_first_yield_and_full_plasticity():
     for w in (w1, lub.PLASTIC_RATIO * w1):
         (below, above), (area_below, area_above) = asperities.load_and_area([w * (1 - 1e-9), w * (1 + 1e-9)])
         assert above == pytest.approx(below, rel=1e-6) and area_above == pytest.approx(area_below, rel=1e-6)
-    # First yield: mean pressure (2/3) K_v H; fully plastic: H.
-    load, area = asperities.load_and_area([w1, 100 * w1])
-    assert load[0] / area[0] == pytest.approx(2 / 3 * asperities.pressure_factor * asperities.hardness, rel=1e-9)
-    assert load[1] / area[1] == pytest.approx(asperities.hardness, rel=1e-12)
-
-
-def gw_quadrature(contact, asperities, rq, h):
-    """eta A_n int_h^inf P(z - h) phi(z) dz by adaptive quadrature over the Gaussian pdf."""
-    def integrand(z):
-        return asperities.load_and_area([z - h])[0][0] * math.exp(-0.5 * (z / rq) ** 2) / (rq * math.sqrt(2 * math.pi))
-
-    w1 = asperities.yield_interference
-    breaks = [h + w1, h + lub.PLASTIC_RATIO * w1]
-    integral = quad(integrand, h, h + 12 * rq, points=[b for b in breaks if b < h + 12 * rq], limit=400,
-                    epsabs=0, epsrel=1e-10)[0]
-    return asperities.density * contact.nominal_area * integral
-
-
-@pytest.mark.parametrize("name", CASES)
-@pytest.mark.parametrize("separation_rq", [0.0, 0.5, 1.0, 2.0, 3.0])
-def test_asperity_load_reproduces_the_greenwood_williamson_integral(name, separation_rq):
-    """The class sum against an independent quadrature of eta A_n int P(z - h) phi(z) dz."""
-    _, derived, (contact, asperities, surface) = model(name)
-    rq = derived["composite_rq"]
-    h = separation_rq * rq
-    summed = lub.asperity_force(contact, asperities, surface, h)[0]
-    assert summed == pytest.approx(gw_quadrature(contact, asperities, rq, h), rel=0.01)
-
-
-def test_the_film_formula_scales_as_johnson_greenwood_poon():
-    """Load w/gamma1 and modulus E'/gamma1 in Pan & Hamrock: h ~ gamma1^(0.692 - 0.470)."""
-    _, _, (contact, _, _) = model()
-    assert contact.film(3.0) / contact.film(1.0) == pytest.approx(3.0 ** 0.222, rel=1e-12)
+    # (The mean pressures (2/3) K_v H and H, the GW quadrature, the JGP film scaling and the
+    # film and dry limits are model checks: tests/test_model_checks.py.)
 
 
 @pytest.mark.parametrize("name", CASES)
@@ -71,20 +36,6 @@ def test_both_parts_carry_the_normal_load_at_one_separation(name):
     film = contact.force * (1 - f)
     assert contact.film(contact.force / film) == pytest.approx(sharing.film_thickness, rel=1e-9)
     assert (asperity + film) / contact.force == pytest.approx(1.0, abs=1e-9)
-
-
-def test_a_very_smooth_surface_or_a_thick_film_puts_the_load_on_the_film():
-    _, derived, (contact, asperities, surface) = model()
-    smooth = lub.HeightClasses.gaussian(0.01 * derived["composite_rq"])
-    assert lub.share_load(contact, asperities, smooth).asperity_fraction < 1e-3
-    thick = replace(contact, viscosity=300 * contact.viscosity)
-    assert lub.share_load(thick, asperities, surface).asperity_fraction < 1e-3
-
-
-def test_vanishing_speed_puts_the_load_on_the_asperities():
-    _, _, (contact, asperities, surface) = model()
-    slow = replace(contact, velocity_1=1e-9, velocity_2=1e-9)
-    assert lub.share_load(slow, asperities, surface).asperity_fraction > 0.99
 
 
 @pytest.mark.parametrize("name", CASES)

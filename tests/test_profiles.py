@@ -24,17 +24,6 @@ def write_profile(path, x, z):
     return str(path)
 
 
-def test_tabulated_cylinder_equals_the_analytic_one(tmp_path):
-    R = 2.0
-    x = np.linspace(-0.5, 0.5, 4001)
-    raw = copy.deepcopy(MINIMAL_SCENARIO)
-    analytic = solve(raw, tmp_path / "analytic")
-    raw["geometry"]["counterface_profile"] = write_profile(tmp_path / "cf.csv", x, R - np.sqrt(R**2 - x**2))
-    tabulated = solve(raw, tmp_path / "table")
-    assert tabulated["max_pressure_MPa"] == pytest.approx(analytic["max_pressure_MPa"], rel=2e-3)
-    assert tabulated["contact_half_width_mm"] == pytest.approx(analytic["contact_half_width_mm"], rel=5e-3)
-
-
 def test_tabulated_pin_top_equals_the_spherical_cap(tmp_path):
     R = 0.794
     raw = {"model": "static_contact", "dimension": "axisymmetric",

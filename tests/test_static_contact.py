@@ -1,5 +1,4 @@
 """The static contact pipeline against closed forms and the thesis (chapter 3)."""
-import math
 
 import meshio
 import numpy as np
@@ -59,29 +58,6 @@ def test_3d_hertz_within_3_percent(full_results):
     mesh = meshio.read(sorted(full_results.path("val_sphere_on_flat_3d", "fields").glob("*.vtu"))[0])
     assert "tetra" in mesh.cells_dict and mesh.point_data["displacement"].shape[1] == 3
     assert np.abs(mesh.point_data["displacement"][:, 2]).max() > 0
-
-
-def test_3d_plastic_solve_agrees_with_the_axisymmetric_one(tmp_path):
-    """A rigid sphere pressed into an elastic-perfectly plastic flat to omega* = 4 and lifted:
-    the 3D solver (the same plasticity and contact includes on tetrahedra) against the
-    axisymmetric one, coarse meshes (4 elements per contact radius)."""
-    from runin import histories, static_contact, summary
-    from runin import scenario as scn
-    results = {}
-    for dimension in ("axisymmetric", "3d"):
-        raw = {"model": "static_contact", "dimension": dimension,
-               "geometry": {"kind": "sphere_on_flat", "radius": "1 mm"},
-               "material": {"E": "200 GPa", "nu": 0.3, "yield_stress": "500 MPa", "hardening": "none"},
-               "load": {"interference_ratio": 4}, "mesh": {"elements_per_contact": 4},
-               "solver": {"load_steps": 3, "unload_steps": 1}}
-        case, derived = scn.resolve("sphere_" + dimension, raw, "quick")
-        static_contact.solve(case, derived, tmp_path / dimension, "displacement", case["load"]["interference"])
-        history = histories.step_history(tmp_path / dimension, dimension)
-        results[dimension] = summary.static_metrics(case, derived, history)
-    axi, solid = results["axisymmetric"], results["3d"]
-    assert solid["max_equivalent_plastic_strain"] > 1e-3
-    for key in ("normal_force_N", "residual_depth_um", "max_equivalent_plastic_strain"):
-        assert solid[key] == pytest.approx(axi[key], rel=0.05), key
 
 
 def test_first_yield_of_the_line_contact_matches_green(full_results):
@@ -155,6 +131,8 @@ def test_minimal_user_scenario_runs_on_derived_defaults(quick_results):
 def test_validation_table_lists_every_comparison_and_all_pass(full_results):
     table = pd.read_csv(full_results.folder / "validation.csv")
     assert {"scenario", "quantity", "pipeline", "reference", "source", "error", "tolerance", "pass"} <= set(table.columns)
-    assert len(table) == 2 + 2 + 3 + 2 + 2 + 6  # Hertz line, sphere (2D, 3D), pin, first yield, Kogut-Etsion
+    checks = pd.read_csv(full_results.folder / "model_checks.csv")
+    # Hertz line, sphere (2D, 3D), pin, first yield, Kogut-Etsion, then the model checks
+    assert len(table) == 2 + 2 + 3 + 2 + 2 + 6 + len(checks)
     assert table["pass"].all(), table[~table["pass"]]
     assert (full_results.folder / "validation.html").stat().st_size > 1000

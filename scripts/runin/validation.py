@@ -70,18 +70,34 @@ def static_rows(name: str, metrics: dict) -> list[dict]:
         if check.metric not in metrics or check.reference not in metrics:
             continue
         value, reference = metrics[check.metric], metrics[check.reference]
-        rows.append(_row(name, check.quantity, value, reference, check.source, check.tolerance))
+        rows.append(comparison(name, check.quantity, value, reference, check.source, check.tolerance))
     return rows
 
 
 def sweep_rows(name: str, table: pd.DataFrame) -> list[dict]:
     """Rows of a force-interference sweep against Kogut & Etsion (sweep_validation.csv)."""
-    return [_row(row["scenario"], f"P/P_c at omega* = {row['interference_ratio']:.3g}", row["force_ratio"],
-                 row["kogut_etsion_force_ratio"], "Kogut & Etsion, J. Appl. Mech. 69 (2002)", 0.10)
+    return [comparison(row["scenario"], f"P/P_c at omega* = {row['interference_ratio']:.3g}", row["force_ratio"],
+                       row["kogut_etsion_force_ratio"], "Kogut & Etsion, J. Appl. Mech. 69 (2002)", 0.10)
             for _, row in table.iterrows()]
 
 
-def _row(scenario, quantity, value, reference, source, tolerance) -> dict:
+#: Columns of the validation table.
+COLUMNS = ["scenario", "quantity", "pipeline", "reference", "source", "error", "tolerance", "criterion", "pass"]
+
+
+def comparison(scenario, quantity, value, reference, source, tolerance) -> dict:
+    """A value against its reference: passes where the relative error is within tolerance."""
+    value, reference = float(value), float(reference)
     error = (value - reference) / reference
     return {"scenario": scenario, "quantity": quantity, "pipeline": value, "reference": reference,
-            "source": source, "error": error, "tolerance": tolerance, "pass": abs(error) <= tolerance}
+            "source": source, "error": error, "tolerance": tolerance,
+            "criterion": f"|error| <= {tolerance:.3g}", "pass": bool(abs(error) <= tolerance)}
+
+
+def bound(scenario, quantity, value, limit, sense, source) -> dict:
+    """A value against a limit ('<=' or '>='): the limits of a physical regime."""
+    value, limit = float(value), float(limit)
+    ok = value <= limit if sense == "<=" else value >= limit
+    return {"scenario": scenario, "quantity": quantity, "pipeline": value, "reference": limit,
+            "source": source, "error": float("nan"), "tolerance": float("nan"),
+            "criterion": f"value {sense} {limit:.3g}", "pass": bool(ok)}
