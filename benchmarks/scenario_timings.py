@@ -21,7 +21,7 @@ def dofs(folder: Path) -> int | None:
     return max(found) if found else None
 
 
-def main(results: Path, out: Path) -> None:
+def main(results: Path, out: Path) -> pd.DataFrame:
     rows = []
     for path in sorted(results.glob("*/summary.json")):
         summary = json.loads(path.read_text())
@@ -39,6 +39,7 @@ def main(results: Path, out: Path) -> None:
         print(table.to_string(index=False))
         print(f"\nsum: total {table['total_s'].sum():.1f} s, FreeFEM {table['freefem_s'].sum():.1f} s, "
               f"outside FreeFEM {1 - table['freefem_s'].sum() / table['total_s'].sum():.1%}")
+    return table
 
 
 if __name__ == "__main__":

@@ -7,6 +7,7 @@ rule model_checks:
         CODE,
     output:
         table=f"{RESULTS}/model_checks.csv",
+        runtime=f"{RESULTS}/model_checks_runtime.json",
         work=directory(f"{RESULTS}/model_checks"),
     log:
         f"{RESULTS}/logs/model_checks.log",

@@ -20,6 +20,11 @@ MINIMAL_SCENARIO = {
 }
 
 
+#: The scenarios of the quick fixture: every model, at the quick profile.
+QUICK_RUN = ["ch3_hertz_line", "ch3_repeated_static", "user_minimal", "ch4_giwm_aisi52100", "ch5_lubricated_case1",
+             "ch4_pin_hegadekatte", "wear_half_steps", "ch5_giwm_table51", "user_rolling"]
+
+
 def half_wear_steps() -> dict:
     """ch4_pin_hegadekatte with both bounds of the wear increment halved (quick profile)."""
     raw = yaml.safe_load((ROOT / "config" / "scenarios" / "ch4_pin_hegadekatte.yaml").read_text())
@@ -66,10 +71,7 @@ def quick_results(tmp_path_factory) -> Results:
     extra.write_text(yaml.safe_dump({"scenarios": {"user_minimal": MINIMAL_SCENARIO,
                                                    "wear_half_steps": half_wear_steps(),
                                                    "user_rolling": johnson_case(3.6)}}))
-    return _checked_run(folder, ["ch3_hertz_line", "ch3_repeated_static", "user_minimal", "ch4_giwm_aisi52100",
-                                 "ch5_lubricated_case1", "ch4_pin_hegadekatte", "wear_half_steps",
-                                 "ch5_giwm_table51", "user_rolling"],
-                        "quick", extra)
+    return _checked_run(folder, QUICK_RUN, "quick", extra)
 
 
 @pytest.fixture(scope="session")

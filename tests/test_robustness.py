@@ -14,17 +14,23 @@ import pytest
 import yaml
 from hypothesis import assume, given, settings
 
-from conftest import MINIMAL_SCENARIO, ROOT, run_workflow
+from conftest import MINIMAL_SCENARIO, QUICK_RUN, ROOT, run_workflow
 from runin import scenario as scn
 
 CSVS = ("history.csv", "profiles.csv", "pressure.csv", "stress_depth.csv")
 
 
-def test_two_runs_give_identical_csvs(quick_results, tmp_path):
-    done = run_workflow(tmp_path, ["ch3_hertz_line"])
+def test_two_clean_runs_give_identical_csvs(quick_results, tmp_path):
+    """The quick fixture's whole run list (every model) again, into a clean folder: every CSV
+    of every scenario, the model checks and the validation table equal to the last bit."""
+    done = run_workflow(tmp_path, QUICK_RUN, configfile=quick_results.folder / "extra.yaml")
     assert done.returncode == 0, done.stderr[-3000:]
-    for csv in CSVS:
-        assert filecmp.cmp(tmp_path / "ch3_hertz_line" / csv, quick_results.path("ch3_hertz_line", csv), shallow=False)
+    first = sorted(p.relative_to(quick_results.folder) for p in quick_results.folder.rglob("*.csv")
+                   if "work" not in p.parts)
+    second = sorted(p.relative_to(tmp_path) for p in tmp_path.rglob("*.csv") if "work" not in p.parts)
+    assert first == second and len(first) > 40
+    different = [str(p) for p in first if not filecmp.cmp(quick_results.folder / p, tmp_path / p, shallow=False)]
+    assert not different, different
 
 
 def test_killed_run_resumes_to_the_same_numbers(quick_results, tmp_path):
@@ -139,3 +145,18 @@ def test_unknown_keys_are_refused_with_their_name(name, section):
     with pytest.raises(scn.ScenarioError, match="unknown key") as error:
         scn.resolve("fuzzed_case", raw)
     assert "fuzzed_case" in str(error.value) and name in str(error.value)
+
+
+@settings(max_examples=60, deadline=None)
+@given(content=st.one_of(st.sampled_from(["", "\n", "   \n\t", "# only a comment\n", "1 2 3\n4 5\n", "nan 1\n2 3\n"]),
+                         st.text(alphabet="abcxyz,;# \n\t-+.eE", max_size=40)),
+       suffix=st.sampled_from([".csv", ".txt", ".x3p", ".sur"]))
+def test_empty_or_malformed_roughness_files_are_refused_with_scenario_and_key(tmp_path_factory, content, suffix):
+    """Plain text grids and instrument files that hold no height map stop the scenario at
+    roughness.path (no letter-only text is a table of numbers)."""
+    path = tmp_path_factory.mktemp("rough") / f"map{suffix}"
+    path.write_text(content)
+    raw = dict(copy.deepcopy(MINIMAL_SCENARIO), roughness={"kind": "file", "path": str(path), "spacing": "1 um"})
+    with pytest.raises(scn.ScenarioError) as error:
+        scn.resolve("fuzzed_case", raw)
+    assert "fuzzed_case" in str(error.value) and error.value.key == "roughness.path"

@@ -114,6 +114,11 @@ def lubrication_model(workdir: Path | None = None) -> list[dict]:
     for name in ("ch5_lubricated_case1", "ch5_lubricated_case2"):
         case, derived = scn.resolve(name, scenarios[name])
         contact, asperities, surface = lub.model_of(case, derived)
+        sharing = lub.share_load(contact, asperities, surface)
+        film = contact.force * (1 - sharing.asperity_fraction)
+        carried = lub.asperity_force(contact, asperities, surface, sharing.film_thickness)[0] + film
+        rows.append(comparison(name, "load carried by asperities and film at one separation (N)", carried,
+                               contact.force, "F_N = F_C + F_H (eq. 2.18-2.19)", 1e-9))
         rq = derived["composite_rq"]
         w1 = asperities.yield_interference
         errors = []
@@ -139,6 +144,11 @@ def lubrication_model(workdir: Path | None = None) -> list[dict]:
                         asperities.hardness, zmc + ": H", 1e-12),
              comparison("lubrication", "film thickness ratio at gamma1 = 3", contact.film(3.0) / contact.film(1.0),
                         3.0**0.222, "Pan & Hamrock with JGP scaling: h ~ gamma1^(0.692 - 0.470)", 1e-12)]
+    duration, step = case["motion"]["duration"], case["solver"]["wear_step_fraction"]
+    coarse = lub.run_in(contact, asperities, surface, duration, step)["Ra_um"].iloc[-1]
+    fine = lub.run_in(contact, asperities, surface, duration, step / 2)["Ra_um"].iloc[-1]
+    rows.append(comparison(name, "Ra after running-in, time steps halved (um)", fine, coarse,
+                           "the same model at twice the step", 0.01))
     smooth = lub.HeightClasses.gaussian(0.01 * derived["composite_rq"])
     thick = replace(contact, viscosity=300 * contact.viscosity)
     slow = replace(contact, velocity_1=1e-9, velocity_2=1e-9)

@@ -17,6 +17,15 @@ FREEFEM_LOADPATH = "/usr/lib/freefem++"
 FREEFEM_INCLUDEPATH = "/usr/include/freefem++/idp"
 
 
+#: FreeFEM wall time [s] and runs of this process so far (jobs that solve many times).
+_spent = {"seconds": 0.0, "runs": 0}
+
+
+def spent() -> dict:
+    """{'seconds', 'runs'} of every FreeFEM run of this process so far."""
+    return dict(_spent)
+
+
 class FreeFemError(RuntimeError):
     """A FreeFEM run that failed; the message names its log file."""
 
@@ -57,6 +66,8 @@ def run(script: str, options: dict, log: Path, threads: int = 1) -> float:
         status = subprocess.run(command, stdout=out, stderr=subprocess.STDOUT, cwd=FREEFEM_DIR,
                                 env=environment(threads), stdin=subprocess.DEVNULL).returncode
     elapsed = time.perf_counter() - start
+    _spent["seconds"] += elapsed
+    _spent["runs"] += 1
     if status != 0:
         tail = log.read_text(errors="replace").strip().splitlines()[-3:]
         raise FreeFemError(f"FreeFEM {script} failed with status {status}; log: {log}\n  " + "\n  ".join(tail))

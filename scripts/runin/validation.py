@@ -21,6 +21,15 @@ class Check:
     tolerance: float  # on the relative error
 
 
+@dataclass(frozen=True)
+class Limit:
+    quantity: str
+    metric: str  # summary metric (pipeline value)
+    limit: float
+    sense: str  # '<=' or '>='
+    source: str
+
+
 STATIC_CHECKS = {
     "ch3_hertz_line": [
         Check("max. pressure p0 (MPa)", "max_pressure_MPa", "hertz_max_pressure_MPa", HERTZ, 0.01),
@@ -62,15 +71,23 @@ STATIC_CHECKS["ch4_pin_hegadekatte"] = [
           "worn-pin asymptote F / (2 pi R h)", 0.10),
     Check("initial max. pressure (MPa)", "initial_max_pressure_MPa", "hertz_max_pressure_MPa", HERTZ, 0.02),
 ]
+STABLE_ARCHARD = "stable explicit Archard integration: no node-to-node checkerboard (issue bound 10 %)"
+for _case in ("ch4_pin_hegadekatte", "ch4_pin_aisi52100"):
+    STATIC_CHECKS.setdefault(_case, []).append(
+        Limit("largest pressure jump between neighbours on the worn zone / mean pressure",
+              "max_pressure_jump_ratio_worn", 0.10, "<=", STABLE_ARCHARD))
 
 
 def static_rows(name: str, metrics: dict) -> list[dict]:
     rows = []
     for check in STATIC_CHECKS.get(name, []):
-        if check.metric not in metrics or check.reference not in metrics:
+        if metrics.get(check.metric) is None:
             continue
-        value, reference = metrics[check.metric], metrics[check.reference]
-        rows.append(comparison(name, check.quantity, value, reference, check.source, check.tolerance))
+        if isinstance(check, Limit):
+            rows.append(bound(name, check.quantity, metrics[check.metric], check.limit, check.sense, check.source))
+        elif check.reference in metrics:
+            rows.append(comparison(name, check.quantity, metrics[check.metric], metrics[check.reference],
+                                   check.source, check.tolerance))
     return rows
 
 

@@ -1,0 +1,69 @@
+#!/usr/bin/env python3
+"""Wall time of whole workflow runs against the targets: the default run (full profile)
+under 2 hours, the quick profile under 5 minutes, and under 15 % of the job time outside
+FreeFEM in the full run; says by how much a target is missed.
+
+Each profile runs from scratch (`snakemake --cores 2` on the default scenarios into a fresh
+temporary results folder). Job time is the sum of the scenarios' runtimes (summary.json)
+and of the model checks; FreeFEM time likewise. Writes benchmarks/workflow_runs.csv and,
+per scenario, benchmarks/scenario_timings_<profile>.csv.
+
+Usage: .venv/bin/python benchmarks/workflow_runs.py [quick] [full]
+"""
+import json
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import pandas as pd
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "benchmarks"))
+import scenario_timings  # noqa: E402
+
+WALL_TARGET_S = {"full": 2 * 3600.0, "quick": 5 * 60.0}
+OUTSIDE_TARGET = 0.15  # of the job time, full run
+
+
+def run(profile: str) -> dict:
+    with tempfile.TemporaryDirectory() as folder:
+        results = Path(folder) / "results"
+        start = time.perf_counter()
+        done = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "2", "-q", "rules", "--config",
+                               f"profile={profile}", f"results={results}"], cwd=ROOT, stdin=subprocess.DEVNULL,
+                              capture_output=True, text=True)
+        wall = time.perf_counter() - start
+        if done.returncode != 0:
+            raise SystemExit(f"the {profile} run failed:\n{done.stderr[-3000:]}")
+        table = scenario_timings.main(results, ROOT / "benchmarks" / f"scenario_timings_{profile}.csv")
+        checks = json.loads((results / "model_checks_runtime.json").read_text())
+    job = table["total_s"].sum() + checks["total"]
+    freefem = table["freefem_s"].sum() + checks["freefem"]
+    outside = 1.0 - freefem / job
+    row = {"profile": profile, "scenarios": len(table), "wall_s": wall, "wall_target_s": WALL_TARGET_S[profile],
+           "wall_missed_by_s": max(wall - WALL_TARGET_S[profile], 0.0), "job_s": job, "freefem_s": freefem,
+           "outside_freefem_share": outside}
+    if profile == "full":
+        row.update(outside_target=OUTSIDE_TARGET, outside_missed_by_points=max(outside - OUTSIDE_TARGET, 0.0) * 100)
+    return row
+
+
+def main(profiles: list[str]) -> None:
+    rows = [run(profile) for profile in profiles]
+    table = pd.DataFrame(rows)
+    table.to_csv(ROOT / "benchmarks" / "workflow_runs.csv", index=False)
+    with pd.option_context("display.width", 200, "display.precision", 3):
+        print(table.to_string(index=False))
+    for row in rows:
+        verdict = "met" if row["wall_missed_by_s"] == 0 else f"missed by {row['wall_missed_by_s']:.0f} s"
+        print(f"{row['profile']}: wall {row['wall_s']:.0f} s, target {row['wall_target_s']:.0f} s: {verdict}")
+        if "outside_target" in row:
+            missed = row["outside_missed_by_points"]
+            print(f"{row['profile']}: {row['outside_freefem_share']:.1%} of the job time outside FreeFEM, target "
+                  f"{row['outside_target']:.0%}: " + ("met" if missed == 0 else f"missed by {missed:.1f} points"))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:] or ["quick", "full"])
