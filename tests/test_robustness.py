@@ -18,6 +18,7 @@ from conftest import MINIMAL_SCENARIO, QUICK_RUN, ROOT, run_workflow
 from runin import scenario as scn
 
 CSVS = ("history.csv", "profiles.csv", "pressure.csv", "stress_depth.csv")
+WALL_TIMES = {"freefem_s", "meshing_s"}  # columns of wall-clock seconds
 
 
 def test_two_clean_runs_give_identical_csvs(quick_results, tmp_path):
@@ -29,8 +30,12 @@ def test_two_clean_runs_give_identical_csvs(quick_results, tmp_path):
                    if "work" not in p.parts)
     second = sorted(p.relative_to(tmp_path) for p in tmp_path.rglob("*.csv") if "work" not in p.parts)
     assert first == second and len(first) > 40
-    different = [str(p) for p in first if not filecmp.cmp(quick_results.folder / p, tmp_path / p, shallow=False)]
-    assert not different, different
+    different = [p for p in first if not filecmp.cmp(quick_results.folder / p, tmp_path / p, shallow=False)]
+    for path in different:  # only the wall times of a run may differ (the mesh study records them)
+        one, two = pd.read_csv(quick_results.folder / path), pd.read_csv(tmp_path / path)
+        assert set(one.columns) & WALL_TIMES, f"{path} differs"
+        pd.testing.assert_frame_equal(one.drop(columns=list(WALL_TIMES & set(one.columns))),
+                                      two.drop(columns=list(WALL_TIMES & set(two.columns))), check_exact=True)
 
 
 def test_killed_run_resumes_to_the_same_numbers(quick_results, tmp_path):
