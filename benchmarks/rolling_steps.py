@@ -1,0 +1,55 @@
+#!/usr/bin/env python3
+"""Wall time per rolling increment of ch3_rolling_smooth at full resolution, and where it
+goes (return map with internal forces, tangent assembly, factorisations and solves).
+
+Rolls each chosen omega* over a track of `half_widths` contact half widths (default 24), one
+pass, and writes benchmarks/rolling_steps.csv: DOFs, rolling steps, seconds per rolling
+step, Newton iterations, and the solver's own CPU profile (solver_profile.txt).
+
+Usage: .venv/bin/python benchmarks/rolling_steps.py [omega* ...]
+"""
+import sys
+import tempfile
+from pathlib import Path
+
+import pandas as pd
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "scripts"))
+
+from runin import histories, rolling  # noqa: E402
+from runin import scenario as scn  # noqa: E402
+
+HALF_WIDTHS = 24
+
+
+def measure(ratio: float) -> dict:
+    raw = yaml.safe_load((ROOT / "config" / "scenarios" / "ch3_rolling_smooth.yaml").read_text())
+    raw.pop("sweep")
+    raw["load"].update(interference_ratio=ratio, passes=1)
+    case, derived = scn.resolve("ch3_rolling_smooth", raw)
+    case["motion"]["rolling_distance"] = HALF_WIDTHS * derived["contact_size_estimate"]
+    with tempfile.TemporaryDirectory() as folder:
+        run = Path(folder)
+        timing = rolling.solve(case, derived, run, run / "freefem.log")
+        steps = pd.read_csv(run / "steps.tsv", sep="\t")
+        profile = dict(line.split() for line in (run / "solver_profile.txt").read_text().splitlines())
+        info = histories.read_info(run)
+    moving = steps[(steps["control"] != 2) & (steps["counterface_x_mm"] != steps["counterface_x_mm"].iloc[0])]
+    row = {"interference_ratio": ratio, "dofs": info["ndof"], "rolling_steps": len(moving),
+           "seconds_per_rolling_step": moving["seconds"].mean(), "max_seconds_per_step": moving["seconds"].max(),
+           "newton_iterations_per_step": moving["iterations"].mean(), "freefem_s": timing["freefem"]}
+    row.update({key: float(value) for key, value in profile.items()})
+    return row
+
+
+def main(ratios: list[float]) -> None:
+    table = pd.DataFrame([measure(r) for r in ratios])
+    table.to_csv(ROOT / "benchmarks" / "rolling_steps.csv", index=False)
+    with pd.option_context("display.width", 200, "display.precision", 3):
+        print(table.to_string(index=False))
+
+
+if __name__ == "__main__":
+    main([float(r) for r in sys.argv[1:]] or [1.0, 9.0])
