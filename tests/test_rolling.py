@@ -1,12 +1,39 @@
 """Rolling contact through the workflow (user_rolling: runin.checks.johnson_case at
-p0 = 3.6 k, between first yield and shakedown). Johnson's three regimes are model checks
-(tests/test_model_checks.py)."""
+p0 = 3.6 k, between first yield and shakedown), and the rough block of ch3_rolling_rough2d.
+Johnson's three regimes are model checks (tests/test_model_checks.py)."""
+import numpy as np
 import pandas as pd
+import pytest
+import yaml
+
+from runin import scenario as scn
 
 
 def test_pipeline_writes_the_rolling_results(quick_results):
     metrics = quick_results.metrics("user_rolling")
     assert len(metrics["passes"]) == 3 and metrics["running_in_end"] == 2
     profiles = pd.read_csv(quick_results.path("user_rolling", "profiles.csv"))
-    assert set(profiles["pass"]) == {1, 2, 3}
+    assert set(profiles["pass"]) == {0, 1, 2, 3} and set(profiles["loaded"]) == {True, False}
+    passes = pd.DataFrame(metrics["passes"])
+    assert passes["profile_change_from_fresh_rms_um"].iloc[-1] >= passes["profile_change_rms_um"].iloc[0] * 0.99
+    assert metrics["fresh_Ra_um"] == pytest.approx(0.0, abs=1e-9) and (passes["Ra_um"] >= 0).all()
     assert quick_results.path("user_rolling", "rolling.png").exists()
+
+
+@pytest.mark.parametrize("ratio", [1, 9])
+def test_the_rough_block_has_its_asperity_rows_and_elements_that_resolve_one_asperity(ratio):
+    """ch3_rolling_rough2d: cylindrical asperities (R_as 0.24 mm, 0.2 mm high, pitch 0.5 mm)
+    with a summit at the track middle and the summit plane at y = 0; elements a sixth (quick)
+    of the contact of one asperity, 0.7 sqrt(2 R' omega) with 1/R' = 1/R + 1/R_as."""
+    raw = yaml.safe_load((scn.ROOT / "config" / "scenarios" / "ch3_rolling_rough2d.yaml").read_text())
+    raw.pop("sweep")
+    raw["load"]["interference_ratio"] = ratio
+    case, derived = scn.resolve("rough", raw, "quick")
+    x, z = derived["body_profile"]
+    assert z.max() == pytest.approx(0.0, abs=1e-15) and z.min() == pytest.approx(-0.2, abs=1e-12)
+    summits = x[np.flatnonzero((z[1:-1] > z[:-2]) & (z[1:-1] >= z[2:])) + 1]
+    assert np.min(np.abs(summits)) < 1e-9 and np.diff(summits) == pytest.approx(0.5, abs=2 * np.median(np.diff(x)))
+    r_eff = 1 / (1 / 4.76 + 1 / 0.24)
+    contact = 0.7 * np.sqrt(2 * r_eff * case["load"]["interference"])
+    assert derived["contact_size_estimate"] == pytest.approx(contact, rel=1e-12)
+    assert case["mesh"]["contact_size"] == pytest.approx(contact / 6, rel=1e-12)

@@ -2,8 +2,11 @@
 # cylindrical asperities (height 0.2 mm, radius 0.24 mm, pitch 0.5 mm) on the hardening
 # aluminium, omega* = 1, 3, 6, 9.
 # Assumptions: the cylinder radius is 4.76 mm (section 3.2.1; section 3.4.1 says diameter);
-# omega_c is the cylinder-on-flat value of Table 3.3 (Fig. 3.19 fits it).
-# Not runnable yet: rolling and rough surfaces are the next steps.
+# omega_c is the cylinder-on-flat value of Table 3.3 (Fig. 3.19 fits it), the approach is
+# measured from the summit plane; the track is one pitch, valley to valley over the middle
+# asperity (x = 0), whose profile, stress and plastic strain are the results; the element
+# size resolves the contact of one asperity (R' = 0.2285 mm). Not in the default run: the
+# quick profile takes minutes per interference, the full profile hours.
 model: rolling_contact
 dimension: plane_strain
 geometry:
@@ -27,7 +30,7 @@ load:
   interference_ratio: 1
   passes: 3
 motion:
-  rolling_distance: 15 mm
+  rolling_distance: 0.5 mm
 sweep:
   load.interference_ratio: [1, 3, 6, 9]
 reference:

@@ -68,8 +68,10 @@ def run(script: str, options: dict, log: Path, threads: int = 1) -> float:
     elapsed = time.perf_counter() - start
     _spent["seconds"] += elapsed
     _spent["runs"] += 1
-    if status != 0:
-        tail = log.read_text(errors="replace").strip().splitlines()[-3:]
+    text = log.read_text(errors="replace")
+    # MUMPS_seq stops a singular factorisation through MPI_ABORT, which exits with status 0.
+    if status != 0 or "MPI_ABORT" in text:
+        tail = text.strip().splitlines()[-3:]
         raise FreeFemError(f"FreeFEM {script} failed with status {status}; log: {log}\n  " + "\n  ".join(tail))
     return elapsed
 

@@ -324,19 +324,30 @@ def giwm_sweep(path, histories: list, summaries: list, reference: dict, title: s
 
 
 def rolling(path, profiles: pd.DataFrame, summary: dict, title: str) -> None:
-    """Residual profile in the middle of the track after each pass, and the largest
-    equivalent plastic strain with its increment per pass."""
-    passes = pd.DataFrame(summary["metrics"]["passes"])
-    fig, (left, right) = plt.subplots(1, 2, figsize=(10.0, 4.0))
-    for number, profile in profiles.groupby("pass"):
-        left.plot(profile["x_mm"], profile["z_um"], lw=1.2, label=f"after pass {number}")
+    """Surface profile in the middle of the track: fresh, loaded (cylinder nearest the
+    middle, dotted) and after each pass; the largest equivalent plastic strain with its
+    increment per pass; Ra of the residual profile and its rms change per pass."""
+    metrics = summary["metrics"]
+    passes = pd.DataFrame(metrics["passes"])
+    fig, (left, middle, right) = plt.subplots(1, 3, figsize=(14.0, 4.0))
+    fresh = profiles[profiles["pass"] == 0]
+    left.plot(fresh["x_mm"], fresh["z_um"], "k--", lw=1.0, label="fresh")
+    for number, profile in profiles[profiles["pass"] > 0].groupby("pass"):
+        unloaded = profile[~profile["loaded"].astype(bool)]
+        line = left.plot(unloaded["x_mm"], unloaded["z_um"], lw=1.2, label=f"after pass {number}")[0]
+        loaded = profile[profile["loaded"].astype(bool)]
+        left.plot(loaded["x_mm"], loaded["z_um"], ":", lw=1.0, color=line.get_color())
     left.set_xlabel("x (mm), middle half of the track")
-    left.set_ylabel("residual surface height z (um)")
-    right.plot(passes["pass"], passes["max_equivalent_plastic_strain"], "o-", label="largest, after the pass")
-    right.plot(passes["pass"], passes["plastic_strain_increment"], "s--", label="increment of the pass")
+    left.set_ylabel("surface height z (um); dotted: loaded")
+    middle.plot(passes["pass"], passes["max_equivalent_plastic_strain"], "o-", label="largest, after the pass")
+    middle.plot(passes["pass"], passes["plastic_strain_increment"], "s--", label="increment of the pass")
+    middle.set_xlabel("pass")
+    middle.set_ylabel("equivalent plastic strain")
+    right.plot([0] + list(passes["pass"]), [metrics["fresh_Ra_um"]] + list(passes["Ra_um"]), "o-", label="Ra")
+    right.plot(passes["pass"], passes["profile_change_rms_um"], "s--", label="profile change of the pass (rms)")
     right.set_xlabel("pass")
-    right.set_ylabel("equivalent plastic strain")
-    for ax in (left, right):
+    right.set_ylabel("um")
+    for ax in (left, middle, right):
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
     fig.suptitle(title)

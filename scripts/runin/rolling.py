@@ -1,11 +1,14 @@
 """Rolling contact: a rigid cylinder rolls, frictionless, over an elastic-plastic block in
-plane strain, pass after pass (thesis section 3.3).
+plane strain, pass after pass (thesis section 3.3), smooth or rough (section 3.4: a
+roughness block of the scenario makes the block's top profile, summits at y = 0).
 
 One FreeFEM run (contact2d.edp) takes the whole load program: per pass, a ramp to the
 normal force (or interference) at the start of the track, then increments of the
 counterface position along it at that load, then a lift-off that leaves the residual
 state; the plastic state carries over from step to step and from pass to pass. The body is
-the whole block (no symmetry), its fine zone covers the track. Units: mm, N/mm, MPa.
+the whole block (no symmetry), its fine zone covers the track. Each pass saves the fields
+(stress, plastic strain) at full load with the cylinder nearest the track middle and after
+lift-off. Units: mm, N/mm, MPa.
 """
 from __future__ import annotations
 
@@ -18,7 +21,8 @@ import pandas as pd
 from .freefem import run as run_freefem
 from .histories import read_info, read_surface
 from .meshing import BodyMeshSpec, build_body_mesh
-from .static_contact import CONTROL_CODES, Step, solver_options, write_program
+from .roughness import Surface
+from .static_contact import CONTROL_CODES, Step, body_profile, solver_options, write_program
 
 
 def track(case: dict, derived: dict) -> tuple[float, float, float]:
@@ -38,10 +42,11 @@ def program(case: dict, derived: dict) -> list[Step]:
     guess = size**2 / (2.0 * case["geometry"]["radius"])
     x0, x1, dx = track(case, derived)
     positions = np.append(np.arange(x0 + dx, x1, dx), x1)
+    middle = int(np.argmin(np.abs(positions)))
     steps = []
     for cycle in range(1, load["passes"] + 1):
         steps += [Step(code, peak * k / n_load, guess, False, cycle, x0) for k in range(1, n_load + 1)]
-        steps += [Step(code, peak, guess, False, cycle, float(x)) for x in positions]
+        steps += [Step(code, peak, guess, i == middle, cycle, float(x)) for i, x in enumerate(positions)]
         steps.append(Step(CONTROL_CODES["lift_off"], 0.0, 0.0, True, cycle, x1))
     return steps
 
@@ -61,20 +66,23 @@ def solve(case: dict, derived: dict, workdir: Path, log: Path) -> dict:
     """Mesh and roll every pass in `workdir`; returns the timing record (s)."""
     workdir.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
-    stats = build_body_mesh(workdir / "mesh.msh", mesh_spec(case, derived))
+    stats = build_body_mesh(workdir / "mesh.msh", mesh_spec(case, derived), body_profile(case, derived))
     meshing = time.perf_counter() - t0
     steps = program(case, derived)
     write_program(steps, workdir / "program.txt")
     options = solver_options(case, derived, workdir)
-    options.update(mirror=0, cfX=steps[0].x, depthX=0.0)
+    options.update(mirror=0, cfX=steps[0].x, depthX=0.0, shiftGap=int(case.get("roughness", "none") == "none"))
     freefem = run_freefem("contact2d.edp", options, log)
     return {"meshing": meshing, "freefem": freefem, "solves": 1, "rolling_steps": len(steps),
             "mesh_triangles": stats.triangles, "mesh_min_quality": stats.min_quality}
 
 
 def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
-    """history (one row per step, row 0 the fresh block), residual profiles after each pass
-    (middle half of the track) and the per-pass metrics."""
+    """history (one row per step, row 0 the fresh block), profiles of the middle half of the
+    track (the fresh surface as pass 0, then per pass loaded with the cylinder nearest the
+    middle and after lift-off) and the per-pass metrics: residual depth and profile change
+    (rms, both against the fresh surface and the previous pass), Ra of the residual profile,
+    plastic strain and its increment."""
     steps = pd.read_csv(run_dir / "steps.tsv", sep="\t")
     history = pd.DataFrame({
         "step": steps["step"], "pass": steps["cycle"], "counterface_x_mm": steps["counterface_x_mm"],
@@ -87,18 +95,33 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
     history = pd.concat([pd.DataFrame([first]), history], ignore_index=True)
     x0, x1, _ = track(case, derived)
     middle = (x0 + 0.25 * (x1 - x0), x1 - 0.25 * (x1 - x0))
-    profiles, per_pass, previous = [], [], None
-    for _, row in steps[steps["control"] == 2].iterrows():
-        surface = read_surface(run_dir / f"surface_{int(row['step']):04d}.txt")
+    def middle_profile(step: int) -> tuple[pd.DataFrame, np.ndarray, np.ndarray]:
+        surface = read_surface(run_dir / f"surface_{step:04d}.txt")
         inside = surface[(surface["x_mm"] >= middle[0]) & (surface["x_mm"] <= middle[1])]
-        z = 1e3 * (inside["y0_mm"] + inside["uy_mm"]).to_numpy()
-        profiles.append(pd.DataFrame({"step": int(row["step"]), "pass": int(row["cycle"]),
-                                      "x_mm": inside["x_mm"].to_numpy(), "z_um": z}))
-        change = None if previous is None else float(np.sqrt(np.mean((z - previous) ** 2)))
-        per_pass.append({"pass": int(row["cycle"]), "residual_depth_um": float(-z.mean()),
+        return inside, 1e3 * inside["y0_mm"].to_numpy(), 1e3 * (inside["y0_mm"] + inside["uy_mm"]).to_numpy()
+
+    def ra(x: np.ndarray, z: np.ndarray) -> float:
+        return Surface(np.interp(np.linspace(x[0], x[-1], 2 * len(x)), x, z)[:, None], 1.0, 1.0).ra("x")
+
+    lift_offs = steps[steps["control"] == 2]
+    inside, fresh, _ = middle_profile(int(lift_offs["step"].iloc[0]))
+    x = inside["x_mm"].to_numpy()
+    profiles = [pd.DataFrame({"step": 0, "pass": 0, "loaded": False, "x_mm": x, "z_um": fresh})]
+    per_pass, previous = [{"pass": 0, "Ra_um": ra(x, fresh)}], fresh
+    saved_loaded = steps[(steps["control"] != 2) & steps["step"].map(lambda s: (run_dir / f"depth_{s:04d}.txt").exists())]
+    for (_, row), (_, loaded) in zip(lift_offs.iterrows(), saved_loaded.iterrows()):
+        _, _, z_loaded = middle_profile(int(loaded["step"]))
+        _, _, z = middle_profile(int(row["step"]))
+        for step, heights, state in ((int(loaded["step"]), z_loaded, True), (int(row["step"]), z, False)):
+            profiles.append(pd.DataFrame({"step": step, "pass": int(row["cycle"]), "loaded": state, "x_mm": x,
+                                          "z_um": heights}))
+        per_pass.append({"pass": int(row["cycle"]), "residual_depth_um": float(np.mean(fresh - z)),
                          "max_equivalent_plastic_strain": float(row["max_eq_plastic_strain"]),
-                         "profile_change_rms_um": change if change is not None else float(np.sqrt(np.mean(z**2)))})
+                         "profile_change_rms_um": float(np.sqrt(np.mean((z - previous) ** 2))),
+                         "profile_change_from_fresh_rms_um": float(np.sqrt(np.mean((z - fresh) ** 2))),
+                         "Ra_um": ra(x, z)})
         previous = z
+    fresh_row = per_pass.pop(0)
     table = pd.DataFrame(per_pass)
     table["plastic_strain_increment"] = table["max_equivalent_plastic_strain"].diff().fillna(
         table["max_equivalent_plastic_strain"])
@@ -109,4 +132,4 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
     history.loc[history["step"] == 0, "residual_depth_um"] = 0.0
     info = read_info(run_dir)
     return history.drop(columns="loaded"), pd.concat(profiles, ignore_index=True), {
-        "passes": table.to_dict(orient="records"), "dofs": info["ndof"]}
+        "passes": table.to_dict(orient="records"), "fresh_Ra_um": fresh_row["Ra_um"], "dofs": info["ndof"]}

@@ -135,6 +135,57 @@ def asperity_rows(shape: tuple[int, int], spacing: float, radius: float, height:
     return Surface(np.maximum(cap, 0.0), spacing, spacing)
 
 
+def line_profile(spec: dict, x_start: float, length: float, spacing: float,
+                 summit_at: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """The profile of a scenario's `roughness` block along x from x_start over `length`
+    [mm], sampled every `spacing` [mm] (artificial, synthetic) or at the map's own spacing
+    (file: its first profile, from x_start). Heights [mm] are shifted so that the highest
+    point is at 0 (the summit plane the approach is measured from). Artificial rows put a
+    summit at `summit_at` (default x_start). Solver units, as scenario.resolve leaves them."""
+    kind = spec["kind"]
+    n = int(np.ceil(length / spacing - 1e-9)) + 1
+    if kind == "artificial":  # on a grid through the summits, and both ends
+        summit = x_start if summit_at is None else summit_at
+        k = np.arange(np.ceil((x_start - summit) / spacing), np.floor((x_start + length - summit) / spacing) + 1)
+        x = np.unique(np.concatenate([[x_start], summit + spacing * k, [x_start + length]]))
+        pitch, radius, height = spec["pitch"], spec["radius"], spec["height"]
+        offset = (x - summit + 0.5 * pitch) % pitch - 0.5 * pitch
+        h = np.maximum(np.sqrt(np.maximum(radius**2 - offset**2, 0.0)) - (radius - height), 0.0)
+    elif kind == "synthetic":
+        shape = (n, 1)
+        ra, rq = spec.get("Ra"), spec.get("Rq")
+        if "hurst" in spec:
+            surface = self_affine(shape, spacing, spec["hurst"], spec["seed"], spec.get("long_cutoff"), Ra=ra, Rq=rq)
+        else:
+            surface = gaussian(shape, spacing, spec["correlation_length"], spec["seed"], Ra=ra, Rq=rq)
+        x, h = surface.profile()
+        x = x + x_start
+    elif kind == "file":
+        surface = read_map(spec)
+        x, h = surface.profile()
+        if x[-1] < length - 1e-12:
+            raise RoughnessError(f"{spec['path']}: the map is {x[-1]:.4g} mm long, the model needs {length:.4g} mm")
+        keep = x <= length + 1e-12
+        x, h = x[keep] + x_start, h[keep]
+    else:
+        raise RoughnessError(f"unknown roughness kind {kind!r}")
+    return x, h - h.max()
+
+
+def read_map(spec: dict) -> Surface:
+    """The height map of a `roughness: {kind: file, ...}` block (path relative to the project
+    root unless absolute): a plain text grid or an instrument file."""
+    path = Path(spec["path"])
+    path = path if path.is_absolute() else Path(__file__).resolve().parents[2] / path
+    if path.suffix.lower() in TEXT_GRIDS:
+        return read_grid(path, spec["spacing"], spec.get("height_unit", "um"))
+    return read_instrument(path)
+
+
+#: Height-map files read as plain text grids (others go to SurfaceTopography's readers).
+TEXT_GRIDS = {".txt", ".csv", ".dat", ".asc", ".xyz"}
+
+
 def read_grid(path: Path, spacing: float, height_unit: str = "um") -> Surface:
     """A plain text height map: whitespace- or comma-separated numbers, one row per y
     station and one column per x station (as a surface looks when printed), '#' comments;

@@ -341,10 +341,6 @@ def _static_defaults(name: str, case: dict, profile: str) -> dict:
 PROFILE_KEYS = ("counterface_profile", "body_profile")
 
 
-#: Height-map files read as plain text grids (others go to SurfaceTopography's readers).
-TEXT_GRIDS = {".txt", ".csv", ".dat", ".asc", ".xyz"}
-
-
 def check_roughness(name: str, case: dict, key: str = "roughness") -> None:
     """Refuse a roughness block that cannot make a surface, naming the key: an artificial
     surface needs radius, height and pitch; a synthetic one Ra or Rq, correlation_length or
@@ -379,15 +375,11 @@ def check_roughness(name: str, case: dict, key: str = "roughness") -> None:
     elif kind == "file":
         if "path" not in spec:
             raise ScenarioError(name, f"{key}.path", None, "required: the height map file")
-        path = Path(spec["path"]) if Path(spec["path"]).is_absolute() else ROOT / spec["path"]
+        if Path(spec["path"]).suffix.lower() in rough.TEXT_GRIDS and "spacing" not in spec:
+            raise ScenarioError(name, f"{key}.spacing", None,
+                                "required for a plain text height map: its grid spacing (a length)")
         try:
-            if path.suffix.lower() in TEXT_GRIDS:
-                if "spacing" not in spec:
-                    raise ScenarioError(name, f"{key}.spacing", None,
-                                        "required for a plain text height map: its grid spacing (a length)")
-                rough.read_grid(path, spec["spacing"], spec.get("height_unit", "um"))
-            else:
-                rough.read_instrument(path)
+            rough.read_map(spec)
         except rough.RoughnessError as error:
             raise ScenarioError(name, f"{key}.path", spec["path"], f"expected a height map: {error}") from None
 
@@ -471,17 +463,20 @@ def _sliding_defaults(name: str, case: dict, profile: str) -> dict:
 
 
 def _rolling_defaults(name: str, case: dict, profile: str) -> dict:
-    """Defaults of a rolling_contact scenario (a rigid cylinder rolling on a smooth block in
-    plane strain): those of its static contact, plus the track and its increment."""
+    """Defaults of a rolling_contact scenario (a rigid cylinder rolling on a smooth or rough
+    block in plane strain): those of its static contact, plus the track and its increment,
+    and for a rough block its profile (derived body_profile, summits at height 0) with an
+    element size that resolves the contact of one asperity."""
     if case.get("dimension") != "plane_strain" or case["geometry"]["kind"] != "cylinder_on_flat":
         raise ScenarioError(name, "dimension", case.get("dimension"),
                             "not implemented in this version: rolling_contact rolls a cylinder_on_flat in plane_strain")
-    if case.get("roughness", "none") != "none":
-        raise ScenarioError(name, "roughness", case["roughness"],
-                            "not implemented in this version: rolling_contact rolls over smooth blocks")
     if case.get("counterface", "rigid") != "rigid":
         raise ScenarioError(name, "counterface", case["counterface"], "rolling_contact rolls a rigid cylinder")
+    rough = case.get("roughness", "none")
+    if rough != "none" and "body_profile" in case["geometry"]:
+        raise ScenarioError(name, "roughness", rough, "give roughness or geometry.body_profile, not both")
     distance = _required(name, case, "motion.rolling_distance", "'2 mm'")
+    sized = {key: key in case.get("mesh", {}) for key in ("contact_size", "zone_depth", "grading")}
     derived = _static_defaults(name, case, profile)
     b = derived["contact_size_estimate"]
     if distance + 8.0 * b > case["geometry"]["width"]:
@@ -489,7 +484,51 @@ def _rolling_defaults(name: str, case: dict, profile: str) -> dict:
                             f"expected a track that leaves 4 contact widths to each side of the block "
                             f"(width {case['geometry']['width']:.4g} mm)")
     case["solver"].setdefault("rolling_step_fraction", PROFILES[profile]["rolling_step_fraction"])
+    if rough != "none":
+        _rough_rolling_defaults(name, case, derived, sized)
     return derived
+
+
+def _rough_rolling_defaults(name: str, case: dict, derived: dict, sized: dict) -> None:
+    """Element size and profile of a rough rolling block. Artificial rows: the contact of one
+    asperity with the cylinder (radius 1/R' = 1/R + 1/R_as, 0.7 times the geometric overlap
+    at the interference, or the Hertz width at the force) sizes the elements (over the
+    elements per contact), the rolling step and a fine zone four such widths deep; random and
+    measured surfaces: their sample spacing sizes the elements. The profile spans the block,
+    with a summit of the rows at the middle of the track (x = 0)."""
+    from . import roughness as rough
+
+    spec, mesh = case["roughness"], case["mesh"]
+    R, load = case["geometry"]["radius"], case["load"]
+    if spec["kind"] == "artificial":
+        r_eff = 1.0 / (1.0 / R + 1.0 / spec["radius"])
+        if "interference" in load:
+            size = 0.7 * math.sqrt(2.0 * r_eff * load["interference"])
+        else:
+            size = analytic.hertz_line(load["normal_force"], r_eff, derived["contact_modulus"],
+                                       case["material"]["nu"]).half_width
+        derived["contact_size_estimate"] = min(derived["contact_size_estimate"], size)
+        if not sized["zone_depth"]:
+            mesh["zone_depth"] = 4.0 * size
+        if not sized["grading"]:  # the plastic zone of an asperity lies inside that zone
+            mesh["grading"] = 0.3
+        size = size / mesh["elements_per_contact"]
+        spacing = size / 2.0
+    else:
+        if spec["kind"] == "file":
+            spacing = rough.read_map(spec).dx
+        elif "correlation_length" in spec:
+            spacing = spec["correlation_length"] / 8.0
+        else:
+            spacing = (spec.get("long_cutoff") or 64.0 * mesh["contact_size"]) / 64.0
+        size = 2.0 * spacing
+    if not sized["contact_size"]:
+        mesh["contact_size"] = min(mesh["contact_size"], size)
+    width = case["geometry"]["width"]
+    try:
+        derived["body_profile"] = rough.line_profile(spec, -0.5 * width, width, spacing, summit_at=0.0)
+    except rough.RoughnessError as error:
+        raise ScenarioError(name, "roughness", spec, str(error)) from None
 
 
 def _giwm_rolling_defaults(name: str, case: dict, profile: str) -> dict:
