@@ -17,6 +17,9 @@ run:
   - ch5_lubricated_case2
 # full: thesis resolution; quick: coarse meshes and few load steps (tests, smoke runs).
 profile: full
+# Sparse direct solver of the contact solves: mumps (fast; runs agree to round-off) or
+# umfpack (runs agree to the last bit, linear solves about twice as slow).
+direct_solver: mumps
 # Output folder (one sub-folder per scenario).
 results: results
 # Extra scenario definitions, name -> scenario, usually given with --configfile.

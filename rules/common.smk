@@ -13,6 +13,8 @@ os.environ["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ROOT / "scripts"), 
 # arithmetic, and with it every number, does not depend on the machine's core count.
 for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
+# The sparse direct solver of the FreeFEM contact solves (runin.freefem.direct_solver).
+os.environ["RUNIN_DIRECT_SOLVER"] = config.get("direct_solver", "mumps")
 sys.path.insert(0, str(ROOT / "scripts"))
 
 from runin import scenario as scn  # noqa: E402

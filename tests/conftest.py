@@ -20,6 +20,9 @@ MINIMAL_SCENARIO = {
 }
 
 
+#: Every test run uses the direct solver that repeats to the last bit, so that runs compare exactly.
+BITWISE = "direct_solver=umfpack"
+
 #: The scenarios of the quick fixture: every model, at the quick profile.
 QUICK_RUN = ["ch3_hertz_line", "ch3_repeated_static", "user_minimal", "ch4_giwm_aisi52100", "ch5_lubricated_case1",
              "ch4_pin_hegadekatte", "wear_half_steps", "ch5_giwm_table51", "user_rolling"]
@@ -35,7 +38,7 @@ def half_wear_steps() -> dict:
 def run_workflow(results: Path, run: list[str], profile: str = "quick", configfile: Path | None = None):
     """Run Snakemake on `run` into `results`; returns the CompletedProcess."""
     command = [sys.executable, "-m", "snakemake", "--cores", "2", "--nolock", "-q", "rules",
-               "--config", f"profile={profile}", f"results={results}", f"run=[{','.join(run)}]"]
+               "--config", f"profile={profile}", f"results={results}", f"run=[{','.join(run)}]", BITWISE]
     if configfile is not None:
         command[3:3] = ["--configfile", str(configfile)]
     return subprocess.run(command, cwd=ROOT, capture_output=True, text=True, stdin=subprocess.DEVNULL)

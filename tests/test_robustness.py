@@ -14,7 +14,7 @@ import pytest
 import yaml
 from hypothesis import assume, given, settings
 
-from conftest import MINIMAL_SCENARIO, QUICK_RUN, ROOT, run_workflow
+from conftest import BITWISE, MINIMAL_SCENARIO, QUICK_RUN, ROOT, run_workflow
 from runin import scenario as scn
 
 CSVS = ("history.csv", "profiles.csv", "pressure.csv", "stress_depth.csv")
@@ -41,7 +41,7 @@ def test_two_clean_runs_give_identical_csvs(quick_results, tmp_path):
 def test_killed_run_resumes_to_the_same_numbers(quick_results, tmp_path):
     """SIGKILL the workflow's process group while the second solve of ch3_repeated_static
     runs, start it again, and compare with the uninterrupted run."""
-    command = [sys.executable, "-m", "snakemake", "--cores", "1", "--nolock", "--config", "profile=quick",
+    command = [sys.executable, "-m", "snakemake", "--cores", "1", "--nolock", "--config", "profile=quick", BITWISE,
                f"results={tmp_path}", "run=[ch3_repeated_static]"]
     process = subprocess.Popen(command, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                                stdin=subprocess.DEVNULL, start_new_session=True)
@@ -69,7 +69,7 @@ def test_killed_wear_loop_resumes_to_the_same_numbers(quick_results, tmp_path):
     """SIGKILL the workflow in the middle of ch4_pin_hegadekatte's wear loop (after block 3),
     start it again: completed blocks are kept, and the CSVs equal those of the uninterrupted run."""
     name = "ch4_pin_hegadekatte"
-    command = [sys.executable, "-m", "snakemake", "--cores", "1", "--nolock", "--config", "profile=quick",
+    command = [sys.executable, "-m", "snakemake", "--cores", "1", "--nolock", "--config", "profile=quick", BITWISE,
                f"results={tmp_path}", f"run=[{name}]"]
     process = subprocess.Popen(command, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                                stdin=subprocess.DEVNULL, start_new_session=True)
@@ -96,7 +96,7 @@ def test_killed_rolling_run_resumes_to_the_same_numbers(quick_results, tmp_path)
     is redone, and the CSVs equal those of the uninterrupted run to 1e-10 relative."""
     name = "user_rolling"
     command = [sys.executable, "-m", "snakemake", "--cores", "1", "--nolock", "--configfile",
-               str(quick_results.folder / "extra.yaml"), "--config", "profile=quick", f"results={tmp_path}",
+               str(quick_results.folder / "extra.yaml"), "--config", "profile=quick", BITWISE, f"results={tmp_path}",
                f"run=[{name}]"]
     process = subprocess.Popen(command, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                                stdin=subprocess.DEVNULL, start_new_session=True)

@@ -13,6 +13,11 @@ properties:
   results:
     type: string
     description: output folder
+  direct_solver:
+    enum: [mumps, umfpack]
+    description: >-
+      sparse direct solver of the contact solves: mumps (fast; two runs agree to round-off,
+      about 1e-12) or umfpack (two runs agree to the last bit; linear solves about twice as slow)
   scenarios:
     type: object
     description: extra scenario definitions (name -> scenario), merged over config/scenarios/

@@ -26,6 +26,19 @@ def spent() -> dict:
     return dict(_spent)
 
 
+#: The sparse direct solver of the contact solves: 'mumps' (default, fast; repeats to
+#: round-off) or 'umfpack' (repeats to the last bit); set by the workflow's `direct_solver`.
+DIRECT_SOLVERS = ("mumps", "umfpack")
+
+
+def direct_solver() -> str:
+    """The direct solver this process's FreeFEM runs use (RUNIN_DIRECT_SOLVER, default mumps)."""
+    solver = os.environ.get("RUNIN_DIRECT_SOLVER", "mumps")
+    if solver not in DIRECT_SOLVERS:
+        raise FreeFemError(f"RUNIN_DIRECT_SOLVER = {solver!r}: expected one of {DIRECT_SOLVERS}")
+    return solver
+
+
 class FreeFemError(RuntimeError):
     """A FreeFEM run that failed; the message names its log file."""
 
@@ -54,6 +67,7 @@ def run(script: str, options: dict, log: Path, threads: int = 1) -> float:
     Raises FreeFemError naming the log on a non-zero exit status.
     """
     command = [executable(), "-nw", "-v", "0", str(FREEFEM_DIR / script)]
+    options = {"directSolver": direct_solver(), **options}
     for key, value in options.items():
         if isinstance(value, Path):
             value = value.resolve()  # FreeFEM runs in freefem/, where its includes are

@@ -5,13 +5,15 @@ import importlib.metadata
 import platform
 import time
 
+from .freefem import direct_solver
 from .freefem import version as freefem_version
 
-PACKAGES = ("numpy", "pandas", "gmsh", "meshio", "pint", "snakemake", "matplotlib", "pyvista", "jsonschema")
+PACKAGES = ("numpy", "pandas", "scipy", "gmsh", "meshio", "pint", "snakemake", "matplotlib", "pyvista", "jsonschema",
+            "SurfaceTopography")
 
 
 def versions() -> dict:
-    out = {"python": platform.python_version(), "freefem": freefem_version()}
+    out = {"python": platform.python_version(), "freefem": freefem_version(), "direct_solver": direct_solver()}
     for package in PACKAGES:
         try:
             out[package] = importlib.metadata.version(package)
