@@ -1,5 +1,6 @@
 # Model checks: the closed-form and cross-check comparisons that are not scenarios of their
-# own (scripts/runin/checks.py), computed once per run and merged into the validation table.
+# own (scripts/runin/checks.py), computed once per full-profile run and merged into the
+# validation table.
 
 
 rule model_checks:

@@ -209,7 +209,8 @@ rule validation_table:
     input:
         summaries=expand(f"{RESULTS}/{{name}}/summary.json", name=RUN),
         sweeps=expand(f"{RESULTS}/{{name}}/sweep_validation.csv", name=sweeps_of("static_contact")),
-        checks=f"{RESULTS}/model_checks.csv",
+        # the model checks at the full profile (the quick one is for smoke runs and tests)
+        checks=[] if PROFILE == "quick" else f"{RESULTS}/model_checks.csv",
     output:
         table=f"{RESULTS}/validation.csv",
         html=report(f"{RESULTS}/validation.html", caption="../report/validation.rst", category="Validation"),

@@ -12,8 +12,10 @@ for path in snakemake.input.summaries:
     rows += validation.static_rows(summary["scenario"], summary["metrics"])
 for path in snakemake.input.sweeps:
     rows += validation.sweep_rows(Path(path).parent.name, pd.read_csv(path))
-table = pd.concat([pd.DataFrame(rows, columns=validation.COLUMNS),
-                   pd.read_csv(snakemake.input.checks)[validation.COLUMNS]], ignore_index=True)
+tables = [pd.DataFrame(rows, columns=validation.COLUMNS)]
+if snakemake.input.checks:  # full profile
+    tables.append(pd.read_csv(snakemake.input.checks)[validation.COLUMNS])
+table = pd.concat(tables, ignore_index=True)
 table.to_csv(snakemake.output.table, index=False)
 html = table.assign(error=table["error"].map(lambda e: "" if pd.isna(e) else f"{e:+.3%}"),
                     tolerance=table["tolerance"].map(lambda t: "" if pd.isna(t) else f"{t:.3g}"))

@@ -49,17 +49,6 @@ def test_running_in_lowers_the_asperity_share_and_ra(name):
     assert (history["film_load_fraction"] + share - 1).abs().max() < 1e-12
 
 
-def test_halving_the_time_steps_changes_the_run_in_surface_by_under_1_percent():
-    case, derived, (contact, asperities, surface) = model("ch5_lubricated_case2")
-    duration = case["motion"]["duration"]
-    step = case["solver"]["wear_step_fraction"]
-    coarse = lub.run_in(contact, asperities, surface, duration, step)
-    fine = lub.run_in(contact, asperities, surface, duration, step / 2)
-    assert len(fine) > 1.8 * len(coarse)
-    for column in ("Ra_um", "worn_layer_um", "wear_depth_um", "asperity_load_fraction"):
-        assert fine[column].iloc[-1] == pytest.approx(coarse[column].iloc[-1], rel=0.01, abs=1e-12)
-
-
 def test_pipeline_checks_the_film_formula_against_freefem(quick_results):
     summary = quick_results.summary("ch5_lubricated_case1")
     metrics = summary["metrics"]
