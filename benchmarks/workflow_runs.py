@@ -38,7 +38,8 @@ def run(profile: str) -> dict:
         if done.returncode != 0:
             raise SystemExit(f"the {profile} run failed:\n{done.stderr[-3000:]}")
         table = scenario_timings.main(results, ROOT / "benchmarks" / f"scenario_timings_{profile}.csv")
-        checks = json.loads((results / "model_checks_runtime.json").read_text())
+        runtime = results / "model_checks_runtime.json"  # the full profile's model checks
+        checks = json.loads(runtime.read_text()) if runtime.exists() else {"total": 0.0, "freefem": 0.0}
     job = table["total_s"].sum() + checks["total"]
     freefem = table["freefem_s"].sum() + checks["freefem"]
     outside = 1.0 - freefem / job
