@@ -7,16 +7,12 @@ import pandas as pd
 import pytest
 
 from conftest import MINIMAL_SCENARIO
-from runin import histories, static_contact
+from runin import checks, histories
 from runin import scenario as scn
 
 
 def solve(raw, workdir):
-    case, derived = scn.resolve("profile_case", raw, "quick")
-    control, peak = static_contact.peak_load(case)
-    static_contact.solve(case, derived, workdir, control, peak)
-    peak_row = histories.peak_rows(histories.step_history(workdir, case["dimension"])).iloc[-1]
-    return peak_row
+    return histories.peak_rows(checks.solved_history("profile_case", raw, workdir)[2]).iloc[-1]
 
 
 def write_profile(path, x, z):

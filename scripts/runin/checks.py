@@ -136,6 +136,7 @@ def lubrication_model(workdir: Path | None = None) -> list[dict]:
         worst = max(errors, key=lambda pair: abs(pair[0] / pair[1] - 1))
         rows.append(comparison(name, "asperity load, worst of h = 0-3 Rq (N)", worst[0], worst[1],
                                "Greenwood-Williamson integral by adaptive quadrature (scipy)", 0.01))
+    # The rows below use the last case (ch5_lubricated_case2).
     load, area = asperities.load_and_area([w1, 100 * w1])
     zmc = "Zhao, Maietta & Chang (2000), eq. 2.2-2.4"
     rows += [comparison("lubrication", "mean asperity pressure at first yield (MPa)", load[0] / area[0],
@@ -174,6 +175,18 @@ def roughness_parameters(workdir: Path | None = None) -> list[dict]:
 
 
 # --------------------------------------------------------------------------- FreeFEM checks
+
+def solved_history(name: str, raw: dict, workdir: Path, profile: str = "quick"):
+    """(case, derived, history) of a static scenario solved in `workdir` under its own
+    control (force or interference) and peak."""
+    from . import histories, static_contact
+    from . import scenario as scn
+
+    case, derived = scn.resolve(name, raw, profile)
+    control, peak = static_contact.peak_load(case)
+    static_contact.solve(case, derived, workdir, control, peak)
+    return case, derived, histories.step_history(workdir, case["dimension"])
+
 
 COMPRESSION_E, COMPRESSION_NU, COMPRESSION_Y = 200e3, 0.3, 500.0  # MPa
 
@@ -277,8 +290,7 @@ def johnson_rolling(workdir: Path, loads: tuple[float, ...] = (2.8, 3.6, 4.6)) -
 def tabulated_counterface(workdir: Path) -> list[dict]:
     """A cylinder given as an x-z table solves like the analytic cylinder (plane strain,
     R 2 mm, 50 N/mm on steel, quick mesh)."""
-    from . import histories, static_contact
-    from . import scenario as scn
+    from .histories import peak_rows
 
     R = 2.0
     raw = {"model": "static_contact", "dimension": "plane_strain",
@@ -290,10 +302,7 @@ def tabulated_counterface(workdir: Path) -> list[dict]:
     peaks = {}
     for label, extra in (("analytic", {}), ("table", {"counterface_profile": str(workdir / "cylinder.csv")})):
         scenario = dict(raw, geometry=dict(raw["geometry"], **extra))
-        case, derived = scn.resolve("profile_case", scenario, "quick")
-        control, peak = static_contact.peak_load(case)
-        static_contact.solve(case, derived, workdir / label, control, peak)
-        peaks[label] = histories.peak_rows(histories.step_history(workdir / label, case["dimension"])).iloc[-1]
+        peaks[label] = peak_rows(solved_history("profile_case", scenario, workdir / label)[2]).iloc[-1]
     source = "the analytic cylinder, same mesh"
     return [comparison("tabulated counterface", "p0 (MPa)", peaks["table"]["max_pressure_MPa"],
                        peaks["analytic"]["max_pressure_MPa"], source, 2e-3),
@@ -305,8 +314,7 @@ def solid_vs_axisymmetric(workdir: Path) -> list[dict]:
     """A rigid sphere (R 1 mm) pressed into an elastic-perfectly plastic flat to omega* = 4
     and lifted: the 3D solver (the same plasticity and contact includes on tetrahedra)
     against the axisymmetric one, coarse meshes (4 elements per contact radius)."""
-    from . import histories, static_contact, summary
-    from . import scenario as scn
+    from . import summary
 
     results = {}
     for dimension in ("axisymmetric", "3d"):
@@ -315,10 +323,7 @@ def solid_vs_axisymmetric(workdir: Path) -> list[dict]:
                "material": {"E": "200 GPa", "nu": 0.3, "yield_stress": "500 MPa", "hardening": "none"},
                "load": {"interference_ratio": 4}, "mesh": {"elements_per_contact": 4},
                "solver": {"load_steps": 3, "unload_steps": 1}}
-        case, derived = scn.resolve("sphere_" + dimension, raw, "quick")
-        static_contact.solve(case, derived, workdir / dimension, "displacement", case["load"]["interference"])
-        history = histories.step_history(workdir / dimension, dimension)
-        results[dimension] = summary.static_metrics(case, derived, history)
+        results[dimension] = summary.static_metrics(*solved_history("sphere_" + dimension, raw, workdir / dimension))
     axi, solid = results["axisymmetric"], results["3d"]
     source = "the axisymmetric solver (contact2d.edp), same case"
     return [comparison("3D vs axisymmetric, omega* = 4", label, solid[key], axi[key], source, 0.05)

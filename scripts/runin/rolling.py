@@ -103,16 +103,19 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
     def ra(x: np.ndarray, z: np.ndarray) -> float:
         return Surface(np.interp(np.linspace(x[0], x[-1], 2 * len(x)), x, z)[:, None], 1.0, 1.0).ra("x")
 
-    lift_offs = steps[steps["control"] == 2]
-    inside, fresh, _ = middle_profile(int(lift_offs["step"].iloc[0]))
-    x = inside["x_mm"].to_numpy()
-    profiles = [pd.DataFrame({"step": 0, "pass": 0, "loaded": False, "x_mm": x, "z_um": fresh})]
-    per_pass, previous = [{"pass": 0, "Ra_um": ra(x, fresh)}], fresh
-    saved_loaded = steps[(steps["control"] != 2) & steps["step"].map(lambda s: (run_dir / f"depth_{s:04d}.txt").exists())]
-    for (_, row), (_, loaded) in zip(lift_offs.iterrows(), saved_loaded.iterrows()):
-        _, _, z_loaded = middle_profile(int(loaded["step"]))
-        _, _, z = middle_profile(int(row["step"]))
-        for step, heights, state in ((int(loaded["step"]), z_loaded, True), (int(row["step"]), z, False)):
+    # The loaded step each pass saved (the cylinder nearest the middle), from the load program.
+    loaded_steps = [number for number, step in enumerate(program(case, derived), start=1)
+                    if step.save and step.control != CONTROL_CODES["lift_off"]]
+    lift_offs = steps[steps["control"] == CONTROL_CODES["lift_off"]]
+    fresh = None
+    profiles, per_pass = [], []
+    for (_, row), loaded in zip(lift_offs.iterrows(), loaded_steps):
+        _, _, z_loaded = middle_profile(loaded)
+        inside, initial, z = middle_profile(int(row["step"]))
+        if fresh is None:  # the undeformed heights of the surface nodes
+            x, fresh, previous = inside["x_mm"].to_numpy(), initial, initial
+            profiles.append(pd.DataFrame({"step": 0, "pass": 0, "loaded": False, "x_mm": x, "z_um": fresh}))
+        for step, heights, state in ((loaded, z_loaded, True), (int(row["step"]), z, False)):
             profiles.append(pd.DataFrame({"step": step, "pass": int(row["cycle"]), "loaded": state, "x_mm": x,
                                           "z_um": heights}))
         per_pass.append({"pass": int(row["cycle"]), "residual_depth_um": float(np.mean(fresh - z)),
@@ -121,7 +124,6 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
                          "profile_change_from_fresh_rms_um": float(np.sqrt(np.mean((z - fresh) ** 2))),
                          "Ra_um": ra(x, z)})
         previous = z
-    fresh_row = per_pass.pop(0)
     table = pd.DataFrame(per_pass)
     table["plastic_strain_increment"] = table["max_equivalent_plastic_strain"].diff().fillna(
         table["max_equivalent_plastic_strain"])
@@ -132,4 +134,4 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
     history.loc[history["step"] == 0, "residual_depth_um"] = 0.0
     info = read_info(run_dir)
     return history.drop(columns="loaded"), pd.concat(profiles, ignore_index=True), {
-        "passes": table.to_dict(orient="records"), "fresh_Ra_um": fresh_row["Ra_um"], "dofs": info["ndof"]}
+        "passes": table.to_dict(orient="records"), "fresh_Ra_um": ra(x, fresh), "dofs": info["ndof"]}

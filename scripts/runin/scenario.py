@@ -368,8 +368,6 @@ def check_roughness(name: str, case: dict, key: str = "roughness") -> None:
                 raise ScenarioError(name, f"{key}.correlation_length", spec.get("correlation_length"),
                                     "expected exactly one of correlation_length (Gaussian, a length) and hurst "
                                     "(self-affine, in (0, 1))")
-            if "hurst" in spec and not 0.0 < float(spec["hurst"]) < 1.0:
-                raise ScenarioError(name, f"{key}.hurst", spec["hurst"], "expected a Hurst exponent in (0, 1)")
             if "seed" not in spec:
                 raise ScenarioError(name, f"{key}.seed", None, "required: a synthetic surface is drawn from its seed")
     elif kind == "file":
@@ -496,6 +494,8 @@ def _rough_rolling_defaults(name: str, case: dict, derived: dict, sized: dict) -
     elements per contact), the rolling step and a fine zone four such widths deep; random and
     measured surfaces: their sample spacing sizes the elements. The profile spans the block,
     with a summit of the rows at the middle of the track (x = 0)."""
+    import numpy as np
+
     from . import roughness as rough
 
     spec, mesh = case["roughness"], case["mesh"]
@@ -514,21 +514,20 @@ def _rough_rolling_defaults(name: str, case: dict, derived: dict, sized: dict) -
             mesh["grading"] = 0.3
         size = size / mesh["elements_per_contact"]
         spacing = size / 2.0
-    else:
-        if spec["kind"] == "file":
-            spacing = rough.read_map(spec).dx
-        elif "correlation_length" in spec:
-            spacing = spec["correlation_length"] / 8.0
-        else:
-            spacing = (spec.get("long_cutoff") or 64.0 * mesh["contact_size"]) / 64.0
-        size = 2.0 * spacing
-    if not sized["contact_size"]:
-        mesh["contact_size"] = min(mesh["contact_size"], size)
+    elif "correlation_length" in spec:
+        spacing = spec["correlation_length"] / 8.0
+    else:  # self-affine, or a map (whose own spacing line_profile keeps)
+        spacing = (spec.get("long_cutoff") or 64.0 * mesh["contact_size"]) / 64.0
     width = case["geometry"]["width"]
     try:
         derived["body_profile"] = rough.line_profile(spec, -0.5 * width, width, spacing, summit_at=0.0)
     except rough.RoughnessError as error:
         raise ScenarioError(name, "roughness", spec, str(error)) from None
+    if spec["kind"] != "artificial":  # elements of two samples
+        x = derived["body_profile"][0]
+        size = 2.0 * float(np.median(np.diff(x)))
+    if not sized["contact_size"]:
+        mesh["contact_size"] = min(mesh["contact_size"], size)
 
 
 def _giwm_rolling_defaults(name: str, case: dict, profile: str) -> dict:
