@@ -12,6 +12,7 @@ include: "rules/static_contact.smk"
 include: "rules/giwm.smk"
 include: "rules/lubricated.smk"
 include: "rules/sliding_wear.smk"
+include: "rules/rolling_sliding.smk"
 include: "rules/rolling.smk"
 include: "rules/checks.smk"
 

@@ -24,7 +24,8 @@ STATIC_PLOTS = ["pressure", "history", "profiles", "stress_depth"]
 #: together by giwm_sweep instead).
 MODEL_PLOTS = {"static_contact": STATIC_PLOTS, "rolling_contact": ["rolling"], "giwm_sliding": ["wear"],
                "giwm_rolling_sliding": ["wear"], "sliding_wear": ["wear", "pressure_distributions"],
-               "lubricated_running_in": ["load_sharing", "ehl_film"]}
+               "lubricated_running_in": ["load_sharing", "ehl_film"],
+               "rolling_sliding_wear": ["wear", "pressure_maps", "worn_profiles"]}
 
 
 def final_outputs():

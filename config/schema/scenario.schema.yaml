@@ -163,6 +163,10 @@ properties:
       elements_per_contact: {type: number, exclusiveMinimum: 0}
       # Wear loop: the fine zone (and compliance zone) of a block, in current contact radii.
       wear_zone_factor: {type: number, exclusiveMinimum: 1}
+      # Rolling-sliding wear loop: the gridded fine zone, in Hertz semi-axes along x and in
+      # the current lateral semi-axis across.
+      zone_factor_x: {type: number, exclusiveMinimum: 1}
+      zone_factor_y: {type: number, exclusiveMinimum: 1}
       study:
         type: object
         additionalProperties: false
@@ -183,7 +187,8 @@ properties:
       max_iterations: {type: integer, minimum: 2}
       # Wear models: the largest wear of an increment, as a fraction of the current approach.
       wear_step_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.5}
-      # Wear loop: blocks (s_k = S 2^(k - n)) and the stability factor c of the increment bound.
+      # Wear loops: blocks (sliding: s_k = S 2^(k - n); rolling-sliding: equal blocks of
+      # revolutions) and the stability factor c of the increment bound.
       wear_blocks: {type: integer, minimum: 1}
       stability_factor: {type: number, exclusiveMinimum: 0}
       # Rolling: the counterface advances by this fraction of the contact half width per step.

@@ -166,4 +166,4 @@ def hertz_elliptic(force: float, radius_x: float, radius_y: float, E_star: float
     delta = p0 * b * ellipk(m) / E_star
     # b lies along the direction of the larger curvature.
     ax, ay = (b, a) if A >= B else (a, b)
-    return HertzElliptic(ax, ay, p0, delta)
+    return HertzElliptic(float(ax), float(ay), float(p0), float(delta))

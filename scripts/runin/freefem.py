@@ -5,6 +5,7 @@ and, for tables, as files whose paths are options; nothing is pasted into FreeFE
 """
 from __future__ import annotations
 
+import numbers
 import os
 import shutil
 import subprocess
@@ -71,7 +72,9 @@ def run(script: str, options: dict, log: Path, threads: int = 1) -> float:
     for key, value in options.items():
         if isinstance(value, Path):
             value = value.resolve()  # FreeFEM runs in freefem/, where its includes are
-        command += [f"-{key}", repr(value) if isinstance(value, float) else str(value)]
+        if isinstance(value, numbers.Real) and not isinstance(value, (bool, numbers.Integral)):
+            value = repr(float(value))  # numpy scalars too: FreeFEM reads plain numbers only
+        command += [f"-{key}", str(value)]
     log.parent.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
     with open(log, "w") as out:

@@ -55,6 +55,11 @@ class BlockMeshSpec:
     h_far: float
     zone_depth: float
     grading: float = 0.25
+    # Quarter blocks only: the top of the fine zone, [0, zone_x[1]] x [0, zone_y], meshed as a
+    # regular grid of spacing h_contact (right triangles, all diagonals one way, so that every
+    # interior node has the same boundary weight): the streamlines y = const of a wear loop
+    # then run along grid lines.
+    structured_top: bool = False
 
 
 def top_points(spec: BodyMeshSpec, profile: Optional[Callable[[np.ndarray], np.ndarray]]):
@@ -158,10 +163,15 @@ def build_block_mesh(path: Path, spec: BlockMeshSpec) -> MeshStats:
         gmsh.model.add("block")
         occ = gmsh.model.occ
         volume = occ.addBox(spec.x_min, 0.0, -spec.depth, spec.x_max - spec.x_min, spec.y_max, spec.depth)
+        volumes = [(3, volume)]
+        if spec.structured_top:
+            volumes = _grid_zone(spec, volume)
         occ.synchronize()
         faces = {"top": [], "bottom": [], "axis": [], "symmetry_y": [], "side": []}
         tol = 1e-5 * max(spec.x_max - spec.x_min, spec.y_max, spec.depth)  # OCC boxes are padded
-        for _, tag in gmsh.model.getBoundary([(3, volume)], oriented=False):
+        if spec.structured_top:
+            _grid_top(spec, tol)
+        for _, tag in gmsh.model.getBoundary(volumes, combined=True, oriented=False):
             x0, y0, z0, x1, y1, z1 = gmsh.model.getBoundingBox(2, tag)
             if abs(z0) < tol and abs(z1) < tol:
                 faces["top"].append(tag)
@@ -177,7 +187,7 @@ def build_block_mesh(path: Path, spec: BlockMeshSpec) -> MeshStats:
                            ("axis", LABEL_AXIS), ("symmetry_y", LABEL_SYMMETRY_Y)):
             if faces[key]:
                 gmsh.model.addPhysicalGroup(2, faces[key], label)
-        gmsh.model.addPhysicalGroup(3, [volume], 1)
+        gmsh.model.addPhysicalGroup(3, [tag for _, tag in volumes], 1)
         field = gmsh.model.mesh.field
         box = field.add("Box")
         for name, value in (("VIn", spec.h_contact), ("VOut", spec.h_far),
@@ -189,3 +199,32 @@ def build_block_mesh(path: Path, spec: BlockMeshSpec) -> MeshStats:
         return _generate(3, 4, path)
     finally:
         gmsh.finalize()
+
+
+def _grid_zone(spec: BlockMeshSpec, volume: int) -> list[tuple[int, int]]:
+    """Cut the fine zone's box out of the block (both kept, sharing their faces)."""
+    import gmsh
+
+    if spec.x_min != 0.0 or spec.zone_x[0] != 0.0:
+        raise ValueError("a structured top needs a quarter block with its zone at x = 0")
+    occ = gmsh.model.occ
+    zone = occ.addBox(0.0, 0.0, -spec.zone_depth, spec.zone_x[1], spec.zone_y, spec.zone_depth)
+    pieces, _ = occ.fragment([(3, volume)], [(3, zone)])
+    return [piece for piece in pieces if piece[0] == 3]
+
+
+def _grid_top(spec: BlockMeshSpec, tol: float) -> None:
+    """Transfinite grid of spacing about h_contact on the zone's top face (z = 0)."""
+    import gmsh
+
+    x_zone = spec.zone_x[1]
+    for _, face in gmsh.model.getEntities(2):
+        x0, y0, z0, x1, y1, z1 = gmsh.model.getBoundingBox(2, face)
+        if abs(z0) < tol and abs(z1) < tol and abs(x1 - x_zone) < tol and abs(y1 - spec.zone_y) < tol:
+            for _, curve in gmsh.model.getBoundary([(2, face)], oriented=False):
+                cx0, cy0, _, cx1, cy1, _ = gmsh.model.getBoundingBox(1, curve)
+                length = max(cx1 - cx0, cy1 - cy0)
+                gmsh.model.mesh.setTransfiniteCurve(curve, max(int(round(length / spec.h_contact)), 2) + 1)
+            gmsh.model.mesh.setTransfiniteSurface(face, "Left")
+            return
+    raise RuntimeError("the top face of the fine zone was not found")

@@ -377,3 +377,82 @@ def friction(path, lines: pd.DataFrame, table: pd.DataFrame, title: str) -> None
         ax.legend(fontsize=8)
     fig.suptitle(title)
     _save(fig, path)
+
+
+def fe_rolling_sliding(path, history: pd.DataFrame, summary: dict, title: str) -> None:
+    """3D FE rolling-sliding wear against the GIWM and the Tamaas loop: largest wear depth,
+    maximum and mean pressure, contact semi-axes vs revolutions (thesis Fig. 5.12-5.13), and
+    wear depth vs time."""
+    n = history["revolutions"]
+    fig, axes = plt.subplots(2, 2, figsize=(9.0, 6.4))
+    ax = axes[0, 0]
+    ax.plot(n, history["wear_depth_um"], "o-", ms=3, lw=1.6, label="3D FE, centre streamline")
+    ax.plot(n, history["bem_wear_depth_um"], "--", lw=1.3, label="Tamaas BEM, same law")
+    ax.plot(n, history["giwm_wear_depth_um"], ":", lw=1.6, label="GIWM (mean pressure, eq. 5.2)")
+    ax.set_ylabel("largest wear depth (um)")
+    ax = axes[0, 1]
+    ax.plot(n, history["max_pressure_MPa"], "o-", ms=3, lw=1.4, label="max, 3D FE")
+    ax.plot(n, history["bem_max_pressure_MPa"], "--", lw=1.2, label="max, Tamaas")
+    ax.plot(n, history["mean_pressure_MPa"], "s-", ms=3, lw=1.4, label="mean F/A, 3D FE")
+    ax.plot(n, history["bem_mean_pressure_MPa"], "--", lw=1.2, label="mean, Tamaas")
+    ax.plot(n, history["giwm_mean_pressure_MPa"], ":", lw=1.4, label="mean, GIWM")
+    ax.set_ylabel("contact pressure (MPa)")
+    ax = axes[1, 0]
+    ax.plot(n, history["contact_semi_axis_x_mm"], "o-", ms=3, lw=1.4, label="a_x (rolling direction)")
+    ax.plot(n, history["contact_semi_axis_y_mm"], "s-", ms=3, lw=1.4, label="a_y (lateral)")
+    ax.set_ylabel("contact semi-axis (mm)")
+    for ax in (axes[0, 0], axes[0, 1], axes[1, 0]):
+        ax.set_xlabel("revolutions of the worn body")
+    ax = axes[1, 1]
+    if "time_s" in history:
+        ax.plot(history["time_s"], history["wear_depth_um"], "o-", ms=3, lw=1.6, label="3D FE")
+        ax.set_xlabel("time t (s)")
+        ax.set_ylabel("largest wear depth (um)")
+    end = summary["metrics"]["running_in_end"]
+    if end is not None:
+        for ax in (axes[0, 0], axes[0, 1]):
+            ax.axvline(end, color="0.5", lw=0.8, ls="--", label=f"running-in end ({end:g} rev)")
+    for ax in axes.flat:
+        ax.grid(alpha=0.3)
+        if ax.lines:
+            ax.legend(fontsize=7)
+    fig.suptitle(title)
+    _save(fig, path)
+
+
+def pressure_maps(path, pressure: pd.DataFrame, title: str, count: int = 3) -> None:
+    """Contact pressure over the quarter contact (x >= 0, y >= 0) at `count` saved states,
+    first, middle and last (thesis Fig. 5.11), on one colour scale."""
+    states = sorted(pressure["revolutions"].unique())
+    chosen = [states[i] for i in sorted({0, len(states) // 2, len(states) - 1})][:count]
+    fig, axes = plt.subplots(1, len(chosen), figsize=(3.6 * len(chosen) + 0.8, 3.6), squeeze=False)
+    top = pressure["p_MPa"].max()
+    for ax, n in zip(axes[0], chosen):
+        frame = pressure[pressure["revolutions"] == n]
+        shown = ax.tricontourf(frame["x_mm"], frame["y_mm"], frame["p_MPa"], levels=np.linspace(0.0, top, 21),
+                               cmap="viridis")
+        ax.set_aspect("equal")
+        ax.set_xlabel("x, rolling direction (mm)")
+        ax.set_ylabel("y, lateral (mm)")
+        ax.set_title(f"{n:g} revolutions, max {frame['p_MPa'].max():.0f} MPa", fontsize=9)
+    fig.colorbar(shown, ax=list(axes[0]), label="contact pressure (MPa)")
+    fig.suptitle(title)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def worn_profiles(path, profiles: pd.DataFrame, title: str) -> None:
+    """The worn body's section across the rolling direction, and its wear depth, at every
+    saved state (thesis Fig. 5.11 side views)."""
+    fig, axes = plt.subplots(1, 2, figsize=(9.0, 3.6))
+    for n, frame in profiles.groupby("revolutions"):
+        axes[0].plot(frame["y_mm"], frame["z_um"], lw=1.2, label=f"{n:g} rev")
+        axes[1].plot(frame["y_mm"], frame["wear_um"], lw=1.2, label=f"{n:g} rev")
+    axes[0].set_ylabel("surface height below the original apex (um)")
+    axes[1].set_ylabel("wear depth (um)")
+    for ax in axes:
+        ax.set_xlabel("y, lateral (mm)")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.suptitle(title)
+    _save(fig, path)

@@ -22,7 +22,7 @@ from .units import SOLVER_UNITS, QuantityError, to_solver
 ROOT = Path(__file__).resolve().parents[2]
 SCHEMA_PATH = ROOT / "config" / "schema" / "scenario.schema.yaml"
 IMPLEMENTED_MODELS = {"static_contact", "giwm_sliding", "giwm_rolling_sliding", "lubricated_running_in",
-                      "sliding_wear", "rolling_contact"}
+                      "sliding_wear", "rolling_contact", "rolling_sliding_wear"}
 
 #: Physical kind of every quantity key (dotted path); the normal force depends on the dimension.
 QUANTITY_KINDS = {
@@ -58,10 +58,10 @@ POSITIVE = {"geometry.radius", "geometry.radius_y", "geometry.counter_radius", "
 PROFILES = {
     "full": {"elements_per_contact": 12, "load_steps": 10, "unload_steps": 3, "wear_step_fraction": 0.01,
              "height_classes": 2400, "ehl_nodes": 351, "asperity_wear_fraction": 0.001,
-             "wear_blocks": 10, "rolling_step_fraction": 0.25},
+             "wear_blocks": 10, "rolling_step_fraction": 0.25, "rolling_sliding_blocks": 4},
     "quick": {"elements_per_contact": 6, "load_steps": 5, "unload_steps": 2, "wear_step_fraction": 0.04,
               "height_classes": 600, "ehl_nodes": 141, "asperity_wear_fraction": 0.004,
-              "wear_blocks": 8, "rolling_step_fraction": 0.5},
+              "wear_blocks": 8, "rolling_step_fraction": 0.5, "rolling_sliding_blocks": 2},
 }
 
 
@@ -538,6 +538,17 @@ def _giwm_rolling_defaults(name: str, case: dict, profile: str) -> dict:
     R = _required(name, case, "geometry.radius", "'4 mm'")
     R_c = _required(name, case, "geometry.counter_radius", "'4 mm'")
     F = _required(name, case, "load.normal_force", "'300 N'")
+    slip = _slip(name, case)
+    case.setdefault("solver", {}).setdefault("wear_step_fraction", PROFILES[profile]["wear_step_fraction"])
+    E_star = _contact_modulus(name, case)
+    hz = analytic.hertz_elliptic(F, R * R_c / (R + R_c), R, E_star)
+    return {"contact_modulus": E_star, "hertz_semi_axis_x": hz.semi_axis_x, "hertz_semi_axis_y": hz.semi_axis_y,
+            "hertz_max_pressure": hz.max_pressure, "hertz_approach": hz.approach, "slip": slip}
+
+
+def _slip(name: str, case: dict) -> float:
+    """slip = |V1 - V2| / V1 of a rolling-sliding scenario (body 1 the worn one), from
+    motion.slip where V2 is not given; checks the revolutions and the wear rate too."""
     V1 = _required(name, case, "motion.velocity_1", "'800 mm/s'")
     _required(name, case, "motion.revolutions", "2000")
     motion = case["motion"]
@@ -554,11 +565,60 @@ def _giwm_rolling_defaults(name: str, case: dict, profile: str) -> dict:
     if not slip > 0:
         raise ScenarioError(name, "motion.slip", slip, "expected a positive slip (no slip, no wear)")
     _wear_rate(name, case)
-    case.setdefault("solver", {}).setdefault("wear_step_fraction", PROFILES[profile]["wear_step_fraction"])
+    return slip
+
+
+def _rolling_sliding_defaults(name: str, case: dict, profile: str) -> dict:
+    """Defaults of a rolling_sliding_wear scenario (an elastic ball or ellipsoid, the worn
+    body, on a cylinder, in 3D with the equivalent modulus): the Hertz contact of the gap's
+    principal radii, a quarter block about 30 lateral semi-axes wide with a gridded fine zone
+    (elements per contact along the short semi-axis a_x), the blocks and the increment
+    control of the wear loop (runin.rolling_sliding)."""
+    geometry = case["geometry"]
+    kinds = {"ball_on_cylinder", "ellipsoid_on_cylinder"}
+    if geometry["kind"] not in kinds:
+        raise ScenarioError(name, "geometry.kind", geometry["kind"], f"rolling_sliding_wear models one of {sorted(kinds)}")
+    if case.get("dimension") != "3d":
+        raise ScenarioError(name, "dimension", case.get("dimension"), "rolling_sliding_wear runs in 3d")
+    if case.get("roughness", "none") != "none":
+        raise ScenarioError(name, "roughness", case["roughness"],
+                            "not implemented in this version: the rolling-sliding wear loop runs smooth bodies")
+    if case["material"].get("yield_stress") is not None:
+        raise ScenarioError(name, "material.yield_stress", case["material"]["yield_stress"],
+                            "the rolling-sliding wear loop of a plastic body is not implemented in this version")
+    R = _required(name, case, "geometry.radius", "'4 mm'")
+    R_c = _required(name, case, "geometry.counter_radius", "'4 mm'")
+    if geometry["kind"] == "ellipsoid_on_cylinder":
+        _required(name, case, "geometry.radius_y", "'125 mm'")
+    F = _required(name, case, "load.normal_force", "'300 N'")
+    slip = _slip(name, case)
+    if not float(case["motion"]["revolutions"]).is_integer():
+        raise ScenarioError(name, "motion.revolutions", case["motion"]["revolutions"], "expected whole revolutions")
     E_star = _contact_modulus(name, case)
-    hz = analytic.hertz_elliptic(F, R * R_c / (R + R_c), R, E_star)
-    return {"contact_modulus": E_star, "hertz_semi_axis_x": hz.semi_axis_x, "hertz_semi_axis_y": hz.semi_axis_y,
-            "hertz_max_pressure": hz.max_pressure, "hertz_approach": hz.approach, "slip": slip}
+    R_x, R_y = R * R_c / (R + R_c), geometry.get("radius_y", R)
+    hz = analytic.hertz_elliptic(F, R_x, R_y, E_star)
+    res = PROFILES[profile]
+    mesh = case.setdefault("mesh", {})
+    n = mesh.setdefault("elements_per_contact", res["elements_per_contact"])
+    mesh.setdefault("contact_size", hz.semi_axis_x / n)
+    mesh.setdefault("zone_factor_x", 1.3)
+    mesh.setdefault("zone_factor_y", 1.3)
+    mesh.setdefault("grading", 0.15)
+    span = 30.0 * mesh["zone_factor_y"] * max(hz.semi_axis_x, hz.semi_axis_y)
+    geometry.setdefault("width", span)
+    geometry.setdefault("depth", span)
+    mesh.setdefault("far_size", geometry["width"] / 8.0)
+    solver = case.setdefault("solver", {})
+    solver.setdefault("wear_blocks", res["rolling_sliding_blocks"])
+    solver.setdefault("stability_factor", 0.5)
+    solver.setdefault("wear_step_fraction", res["wear_step_fraction"])
+    solver.setdefault("tolerance", 1e-9)
+    solver.setdefault("max_iterations", 60)
+    case.setdefault("output", {}).setdefault("vtk", True)
+    nu = case["material"]["nu"]
+    return {"contact_modulus": E_star, "body_modulus": E_star * (1.0 - nu**2), "hertz_semi_axis_x": hz.semi_axis_x,
+            "hertz_semi_axis_y": hz.semi_axis_y, "hertz_max_pressure": hz.max_pressure, "hertz_approach": hz.approach,
+            "slip": slip}
 
 
 def _wear_rate(name: str, case: dict) -> float:
@@ -644,7 +704,7 @@ def resolve(name: str, raw: dict, profile: str = "full") -> tuple[dict, dict]:
     defaults = {"giwm_sliding": _giwm_defaults, "giwm_rolling_sliding": _giwm_rolling_defaults,
                 "rolling_contact": _rolling_defaults,
                 "lubricated_running_in": _lubricated_defaults,
-                "sliding_wear": _sliding_defaults}
+                "sliding_wear": _sliding_defaults, "rolling_sliding_wear": _rolling_sliding_defaults}
     for key in ("roughness", "counter_roughness"):
         check_roughness(name, case, key)
     derived = defaults.get(model, _static_defaults)(name, case, profile)

@@ -87,8 +87,9 @@ def solve_block(case: dict, derived: dict, k: int, previous: Path | None, out: P
     options = solver_options(case, derived, fe)
     options.pop("program")
     R = case["geometry"]["radius"]
+    # UMFPACK: a compliance that repeats to the last bit (freefem/include/compliance.idp).
     options.update(force=load, guess=state["contact_radius_mm"] ** 2 / (2.0 * R), zone=zone, body=2,
-                   bodyProfile=fe / "body.txt")
+                   bodyProfile=fe / "body.txt", directSolver="umfpack")
     freefem = run_freefem("compliance2d.edp", options, log)
     comp = Compliance.read(fe / "compliance.txt")
     solver = case["solver"]

@@ -39,10 +39,13 @@ from .histories import contact_edge
 
 @dataclass(frozen=True)
 class Compliance:
-    """Surface DOFs near the contact (x increasing from the axis): coordinates x and
-    undeformed heights y0 [mm], boundary weights [mm^2], compliance C [mm/N]."""
+    """Surface DOFs near the contact (x increasing from the axis): coordinates x and lateral
+    l (0 in 2D), undeformed heights y0 [mm], boundary weights [mm^2] (whole-body: times 2 pi r
+    in axisymmetry, times 2 per symmetry plane in 3D), compliance C [mm/N]
+    (freefem/include/compliance.idp)."""
 
     x: np.ndarray
+    lateral: np.ndarray
     y0: np.ndarray
     weight: np.ndarray
     matrix: np.ndarray
@@ -53,8 +56,8 @@ class Compliance:
         n = int(lines[0])
         nodes = np.loadtxt(lines[1:1 + n], ndmin=2)
         matrix = np.loadtxt(lines[1 + n:1 + 2 * n], ndmin=2)
-        order = np.argsort(nodes[:, 0], kind="stable")
-        return cls(nodes[order, 0], nodes[order, 1], nodes[order, 2], matrix[np.ix_(order, order)])
+        order = np.lexsort((nodes[:, 1], nodes[:, 0]))
+        return cls(*(nodes[order, c] for c in range(4)), matrix[np.ix_(order, order)])
 
 
 @dataclass

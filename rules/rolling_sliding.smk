@@ -1,0 +1,78 @@
+# Rolling-sliding wear in 3D FE: resolve -> block 1 -> block 2 -> ... -> collect -> plots,
+# with the same contact and wear law on Tamaas' boundary elements beside it (bem_crosscheck,
+# independent of the FE blocks, so it runs alongside them). Each block meshes the worn body,
+# writes its surface compliance in FreeFEM and runs its wear increments; its inputs are the
+# previous block's outputs (rules/sliding_wear.smk), so a killed run resumes from the last
+# completed block.
+
+
+use rule wear_block as rolling_sliding_block with:
+    wildcard_constraints:
+        name=names_of("rolling_sliding_wear"),
+    resources:
+        mem_mb=4000,
+        runtime=30,
+
+
+rule bem_crosscheck:
+    input:
+        resolved=f"{RESULTS}/{{name}}/resolved.yaml",
+        code=CODE,
+    output:
+        history=f"{RESULTS}/{{name}}/bem.csv",
+        pressure=f"{RESULTS}/{{name}}/bem_pressure.csv",
+        timing=f"{RESULTS}/{{name}}/work/timing_bem.json",
+    wildcard_constraints:
+        name=names_of("rolling_sliding_wear"),
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=30,
+    script:
+        "../scripts/bem_crosscheck.py"
+
+
+rule collect_rolling_sliding:
+    input:
+        resolved=f"{RESULTS}/{{name}}/resolved.yaml",
+        blocks=lambda wc: [f"{wear_block_dir(wc.name, b)}/state.json" for b in wear_blocks(wc.name)],
+        bem=f"{RESULTS}/{{name}}/bem.csv",
+        bem_timing=f"{RESULTS}/{{name}}/work/timing_bem.json",
+        code=CODE,
+    output:
+        history=f"{RESULTS}/{{name}}/history.csv",
+        pressure=f"{RESULTS}/{{name}}/pressure.csv",
+        profiles=f"{RESULTS}/{{name}}/profiles.csv",
+        summary=f"{RESULTS}/{{name}}/summary.json",
+    wildcard_constraints:
+        name=names_of("rolling_sliding_wear"),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    script:
+        "../scripts/collect_rolling_sliding.py"
+
+
+rule plot_rolling_sliding:
+    input:
+        history=f"{RESULTS}/{{name}}/history.csv",
+        pressure=f"{RESULTS}/{{name}}/pressure.csv",
+        profiles=f"{RESULTS}/{{name}}/profiles.csv",
+        summary=f"{RESULTS}/{{name}}/summary.json",
+        code=CODE,
+    output:
+        wear=report(f"{RESULTS}/{{name}}/wear.png", caption="../report/fe_rolling_sliding.rst",
+                    category="Rolling-sliding wear", subcategory="{name}"),
+        maps=report(f"{RESULTS}/{{name}}/pressure_maps.png", caption="../report/pressure_maps.rst",
+                    category="Rolling-sliding wear", subcategory="{name}"),
+        profiles=report(f"{RESULTS}/{{name}}/worn_profiles.png", caption="../report/worn_profiles.rst",
+                        category="Rolling-sliding wear", subcategory="{name}"),
+    wildcard_constraints:
+        name=names_of("rolling_sliding_wear"),
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    script:
+        "../scripts/plot_rolling_sliding.py"

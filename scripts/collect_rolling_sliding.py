@@ -1,0 +1,23 @@
+"""Snakemake job: history, pressure, profiles and summary of an FE rolling-sliding wear
+scenario from its blocks and the Tamaas cross-check."""
+import json
+from pathlib import Path
+
+import pandas as pd
+
+from runin import provenance, rolling_sliding, summary
+from runin import scenario as scn
+
+name, case, derived = scn.load_resolved(snakemake.input.resolved)
+blocks = [Path(p).parent for p in snakemake.input.blocks]
+bem_history = pd.read_csv(snakemake.input.bem)
+tables = rolling_sliding.collect(case, derived, blocks, bem_history)
+for key in ("history", "pressure", "profiles"):
+    tables[key].to_csv(snakemake.output[key], index=False)
+states = [json.loads((b / "state.json").read_text()) for b in blocks]
+timings = [Path(snakemake.input.resolved).parent / "work" / "timing_resolve.json", Path(snakemake.input.bem_timing)]
+timings += [b / "timing.json" for b in blocks]
+metrics = summary.rolling_sliding_metrics(case, derived, tables["history"], tables["remesh"], states, bem_history)
+document = {"scenario": name, "model": case["model"], "metrics": metrics, "reference": case.get("reference", {}),
+            "runtime_s": summary.wear_runtime(timings, provenance.process_age(), len(tables["history"]) - 1)}
+Path(snakemake.output.summary).write_text(json.dumps(document, indent=1))

@@ -1,0 +1,12 @@
+"""Snakemake job: plots of an FE rolling-sliding wear scenario."""
+import json
+
+import pandas as pd
+
+from runin import plots
+
+summary = json.loads(open(snakemake.input.summary).read())
+title = f"{summary['scenario']}: 3D FE rolling-sliding wear"
+plots.fe_rolling_sliding(snakemake.output.wear, pd.read_csv(snakemake.input.history), summary, title)
+plots.pressure_maps(snakemake.output.maps, pd.read_csv(snakemake.input.pressure), title)
+plots.worn_profiles(snakemake.output.profiles, pd.read_csv(snakemake.input.profiles), title)

@@ -1,0 +1,81 @@
+"""Boundary-element cross-check of the rolling-sliding wear loop, with Tamaas.
+
+The same contact and wear law as runin.rolling_sliding, solved by someone else's code:
+Tamaas (Frerot, Anciaux & Molinari, J. Open Source Softw. 5, 2020; tamaas on PyPI), whose
+PolonskyKeerRey solver (Polonsky & Keer, Wear 231, 1999) finds the frictionless contact
+pressure of an elastic half-space of modulus E* under a rigid surface on a regular grid,
+with the half-space's influence function applied by FFT.
+
+Half-space assumptions, where the FE model differs: the body is infinite in depth and
+extent (the FE block is about 30 contact semi-axes wide and deep, clamped at the bottom),
+the surface is flat to first order (the gap's slopes, a/R of a few per cent, are ignored,
+as in Hertz theory), and the domain is periodic: the grid spans `domain_factor` times the
+larger semi-axis each way, so that the images of the contact load it by under 0.1 % of
+p0 (measured: a wider domain changes p_max by 0.07 %).
+
+Wear: each revolution the grid column at lateral position y wears by
+k_D slip sum_x p(x, y) dx (thesis eq. 5.3-5.4), the whole column alike (a body of
+revolution), with increments of whole revolutions that wear at most `cap` times the
+elastic approach plus the wear depth (the FE loop's cap rule). Units: mm, N, MPa.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+
+
+def run(force: float, radius_x: float, radius_y: float, E_star: float, semi_axes: tuple[float, float],
+        wear_rate: float, slip: float, revolutions: int, approach: float, cap: float,
+        points_per_semi_axis: int = 16, domain_factor: float = 8.0, stations: list[int] | None = None):
+    """The wear loop on Tamaas: returns the history (one row per increment, the fresh body
+    first: revolutions, wear_depth_um, max_pressure_MPa, mean_pressure_MPa,
+    contact_semi_axis_x_mm, contact_semi_axis_y_mm, contact_area_mm2) and the pressure maps
+    (x_mm, y_mm >= 0, p_MPa) at the revolutions of `stations` (each one is hit exactly)."""
+    import tamaas as tm
+
+    tm.set_log_level(tm.LogLevel.error)
+    a_x, a_y = semi_axes
+    spacing = min(a_x, a_y) / points_per_semi_axis
+    n = 2 * int(math.ceil(domain_factor * max(a_x, a_y) / spacing / 2))
+    size = n * spacing
+    model = tm.ModelFactory.createModel(tm.model_type.basic_2d, [size, size], [n, n])
+    model.E, model.nu = E_star, 0.0  # E* = E / (1 - nu^2) with nu = 0
+    coords = (np.arange(n) - n // 2) * spacing
+    X, Y = np.meshgrid(coords, coords, indexing="ij")
+    paraboloid = X**2 / (2.0 * radius_x) + Y**2 / (2.0 * radius_y)
+    centre = n // 2
+    wear = np.zeros(n)  # per column y
+    targets = sorted(set(stations or []) | {revolutions})
+    rows, maps, done = [], [], 0
+    while True:
+        surface = -(paraboloid + wear[None, :])  # Tamaas presses the rigid surface's heights
+        solver = tm.PolonskyKeerRey(model, surface, 1e-12)
+        solver.solve(force / size**2)
+        p = np.asarray(model.traction).reshape(n, n)
+        in_contact = p > 0.0
+        rows.append({"revolutions": done, "wear_depth_um": 1e3 * wear.max(), "max_pressure_MPa": float(p.max()),
+                     "mean_pressure_MPa": float(p[in_contact].mean()),
+                     "contact_semi_axis_x_mm": _half_length(coords, p[:, centre]),
+                     "contact_semi_axis_y_mm": _half_length(coords, p[centre, :]),
+                     "contact_area_mm2": float(in_contact.sum() * spacing**2)})
+        if done in targets:
+            quarter = (X >= 0) & (Y >= 0)
+            maps.append(pd.DataFrame({"revolutions": done, "x_mm": X[quarter], "y_mm": Y[quarter], "p_MPa": p[quarter]}))
+        if done >= revolutions:
+            return pd.DataFrame(rows), pd.concat(maps, ignore_index=True)
+        per_rev = wear_rate * slip * p.sum(axis=0) * spacing  # dh/dn of each column [mm]
+        dn = max(1, math.floor(cap * (approach + wear.max()) / per_rev.max()))
+        dn = min(dn, min(t for t in targets if t > done) - done)
+        wear += per_rev * dn
+        done += dn
+
+
+def _half_length(coords: np.ndarray, p: np.ndarray) -> float:
+    """Half length [mm] of the loaded part of a grid line through the centre: the loaded
+    points' extent plus half a spacing each side (the edge lies between two points)."""
+    loaded = coords[p > 0.0]
+    if loaded.size == 0:
+        return 0.0
+    return float(0.5 * (loaded.max() - loaded.min()) + 0.5 * (coords[1] - coords[0]))
