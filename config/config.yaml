@@ -13,6 +13,8 @@ run:
   - ch4_pin_hegadekatte
   - ch4_pin_aisi52100
   - ch5_giwm_table51
+  - ch5_fe_table51
+  - ch5_fe_table51_rigid
   - ch5_lubricated_case1
   - ch5_lubricated_case2
 # full: thesis resolution; quick: coarse meshes and few load steps (tests, smoke runs).

@@ -44,6 +44,7 @@ rule collect_rolling_sliding:
         pressure=f"{RESULTS}/{{name}}/pressure.csv",
         profiles=f"{RESULTS}/{{name}}/profiles.csv",
         summary=f"{RESULTS}/{{name}}/summary.json",
+        fields=directory(f"{RESULTS}/{{name}}/fields"),
     wildcard_constraints:
         name=names_of("rolling_sliding_wear"),
     threads: 1

@@ -36,10 +36,14 @@ def half_wear_steps() -> dict:
     return raw
 
 
-def run_workflow(results: Path, run: list[str], profile: str = "quick", configfile: Path | None = None):
-    """Run Snakemake on `run` into `results`; returns the CompletedProcess."""
+def run_workflow(results: Path, run: list[str], profile: str = "quick", configfile: Path | None = None,
+                 bitwise: bool = True):
+    """Run Snakemake on `run` into `results` (with the workflow's default direct solver where
+    not `bitwise`); returns the CompletedProcess."""
     command = [sys.executable, "-m", "snakemake", "--cores", "2", "--nolock", "-q", "rules",
-               "--config", f"profile={profile}", f"results={results}", f"run=[{','.join(run)}]", BITWISE]
+               "--config", f"profile={profile}", f"results={results}", f"run=[{','.join(run)}]"]
+    if bitwise:
+        command.append(BITWISE)
     if configfile is not None:
         command[3:3] = ["--configfile", str(configfile)]
     return subprocess.run(command, cwd=ROOT, capture_output=True, text=True, stdin=subprocess.DEVNULL)
@@ -59,8 +63,8 @@ class Results:
         return self.folder / name / file
 
 
-def _checked_run(folder, run, profile, configfile=None) -> Results:
-    done = run_workflow(folder, run, profile, configfile)
+def _checked_run(folder, run, profile, configfile=None, bitwise=True) -> Results:
+    done = run_workflow(folder, run, profile, configfile, bitwise)
     assert done.returncode == 0, f"workflow failed:\n{done.stdout[-3000:]}\n{done.stderr[-6000:]}"
     return Results(folder)
 
@@ -76,6 +80,33 @@ def quick_results(tmp_path_factory) -> Results:
                                                    "wear_half_steps": half_wear_steps(),
                                                    "user_rolling": johnson_case(3.6)}}))
     return _checked_run(folder, QUICK_RUN, "quick", extra)
+
+
+def table51(**overrides) -> dict:
+    """ch5_fe_table51 with dotted-key overrides."""
+    from runin.scenario import put
+
+    raw = yaml.safe_load((ROOT / "config" / "scenarios" / "ch5_fe_table51.yaml").read_text())
+    for key, value in overrides.items():
+        put(raw, key, value)
+    return raw
+
+
+@pytest.fixture(scope="session")
+def rolling_sliding_results(tmp_path_factory) -> Results:
+    """The 3D FE rolling-sliding loop at the quick profile's blocks and increments: Table 5.1
+    on its full-resolution mesh (12 elements per contact semi-axis), the same with both
+    increment bounds halved, and the rigid-cylinder variant as shipped. MUMPS: the 3D
+    compliance takes 25 s per block with it and 130 s with UMFPACK, and no test here compares
+    runs to the last bit."""
+    folder = tmp_path_factory.mktemp("rolling_sliding")
+    extra = folder / "extra.yaml"
+    fine = {"mesh.elements_per_contact": 12}
+    extra.write_text(yaml.safe_dump({"scenarios": {
+        "table51": table51(**fine),
+        "table51_half_steps": table51(**fine, **{"solver.stability_factor": 0.25, "solver.wear_step_fraction": 0.02})}}))
+    return _checked_run(folder, ["table51", "table51_half_steps", "ch5_fe_table51_rigid"], "quick", extra,
+                        bitwise=False)
 
 
 @pytest.fixture(scope="session")

@@ -205,6 +205,8 @@ properties:
     properties:
       depth_line: {$ref: "#/$defs/quantity"}
       vtk: {type: boolean}
+      # Rolling-sliding wear loop: revolutions whose state is saved; each ends a wear block.
+      saved_revolutions: {type: array, minItems: 1, items: {type: integer, minimum: 1}}
   # Values the thesis prints for this case, for plots and tables (free form).
   reference: {type: object}
   # Overrides (dotted key -> value) applied in the quick profile.

@@ -10,8 +10,8 @@ Half-space assumptions, where the FE model differs: the body is infinite in dept
 extent (the FE block is about 30 contact semi-axes wide and deep, clamped at the bottom),
 the surface is flat to first order (the gap's slopes, a/R of a few per cent, are ignored,
 as in Hertz theory), and the domain is periodic: the grid spans `domain_factor` times the
-larger semi-axis each way, so that the images of the contact load it by under 0.1 % of
-p0 (measured: a wider domain changes p_max by 0.07 %).
+larger semi-axis each way (measured on Table 5.1: 12 semi-axes change p_max by 0.09 %, and
+24 points per semi-axis instead of 16 by 0.002 %).
 
 Wear: each revolution the grid column at lateral position y wears by
 k_D slip sum_x p(x, y) dx (thesis eq. 5.3-5.4), the whole column alike (a body of

@@ -88,18 +88,19 @@ def history(case: dict, derived: dict) -> pd.DataFrame:
 
 def giwm_rolling_sliding(force: float, radius: float, counter_radius: float, E_star: float, wear_rate: float,
                          velocity_1: float, slip: float, revolutions: float, rotation_time: float | None = None,
-                         step_fraction: float = 0.01) -> pd.DataFrame:
+                         step_fraction: float = 0.01, radius_y: float | None = None) -> pd.DataFrame:
     """GIWM of a ball (body 1, radius R, the worn one) rolling with slip on a cylinder of
-    radius R_c (thesis section 2.5.3 and 5.2, after Hegadekatte et al. and Andersson).
+    radius R_c (thesis section 2.5.3 and 5.2, after Hegadekatte et al. and Andersson); an
+    ellipsoid with a lateral radius `radius_y` (default R) wears the same way.
 
     The fresh contact is the elliptical Hertz contact of R_x = R R_c/(R + R_c) (rolling
-    direction) and R_y = R. Every revolution a point of the ball's track slides
+    direction) and R_y = R (or radius_y). Every revolution a point of the ball's track slides
     2 a_x slip through the contact, so the track wears by dh = 2 a_x slip k_D p per
     revolution, p = F / (pi a_x a_y) the mean pressure: eq. 5.2 with the time of one true
     revolution, dt = 2 pi R / V1 (dh = dt |V1 - V2| / (2 pi R) 2 k_D p a_x). The worn track is
     a band of depth h_w across the ball, flat along the cylinder's axis, so its lateral
-    half width grows as a_y^2 = a_y0^2 + 2 R h_w (the lateral elastic approach held at its
-    Hertz value a_y0^2 / (2 R): the thesis leaves this rule out); along the rolling direction
+    half width grows as a_y^2 = a_y0^2 + 2 R_y h_w (the lateral elastic approach held at its
+    Hertz value a_y0^2 / (2 R_y): the thesis leaves this rule out); along the rolling direction
     the contact is a line contact of load F / (2 a_y), a_x = k sqrt(4 (F / 2 a_y) R_x / (pi E*))
     (eq. 2.16), k set so that a_x starts at the Hertz value.
 
@@ -112,7 +113,8 @@ def giwm_rolling_sliding(force: float, radius: float, counter_radius: float, E_s
     from .analytic import hertz_elliptic
 
     R_x = radius * counter_radius / (radius + counter_radius)
-    hz = hertz_elliptic(force, R_x, radius, E_star)
+    R_y = radius if radius_y is None else radius_y
+    hz = hertz_elliptic(force, R_x, R_y, E_star)
 
     def line_half_width(a_y):
         return math.sqrt(4.0 * (force / (2.0 * a_y)) * R_x / (math.pi * E_star))
@@ -120,7 +122,7 @@ def giwm_rolling_sliding(force: float, radius: float, counter_radius: float, E_s
     k = hz.semi_axis_x / line_half_width(hz.semi_axis_y)
 
     def contact(h_w):
-        a_y = math.sqrt(hz.semi_axis_y**2 + 2.0 * radius * h_w)
+        a_y = math.sqrt(hz.semi_axis_y**2 + 2.0 * R_y * h_w)
         a_x = k * line_half_width(a_y)
         return a_x, a_y, force / (math.pi * a_x * a_y)
 

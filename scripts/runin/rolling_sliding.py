@@ -60,8 +60,13 @@ def radii(case: dict) -> tuple[float, float]:
 
 
 def block_edges(case: dict) -> list[int]:
-    """Revolutions at the block ends, 0 first (equal blocks of whole revolutions)."""
-    total, n = case["motion"]["revolutions"], case["solver"]["wear_blocks"]
+    """Revolutions at the block ends, 0 first: output.saved_revolutions and the last
+    revolution where given, else equal blocks of whole revolutions."""
+    total = int(case["motion"]["revolutions"])
+    saved = case.get("output", {}).get("saved_revolutions")
+    if saved:
+        return [0] + sorted({int(n) for n in saved} | {total})
+    n = case["solver"]["wear_blocks"]
     return [int(round(total * k / n)) for k in range(n + 1)]
 
 
@@ -312,7 +317,7 @@ def collect(case: dict, derived: dict, blocks: list[Path], bem_history: pd.DataF
     motion = case["motion"]
     g = giwm.giwm_rolling_sliding(F, R, case["geometry"]["counter_radius"], derived["contact_modulus"],
                                   case["wear"]["specific_wear_rate"], motion["velocity_1"], derived["slip"],
-                                  motion["revolutions"], None, case["solver"]["wear_step_fraction"])
+                                  motion["revolutions"], None, case["solver"]["wear_step_fraction"], R_y)
     history["giwm_wear_depth_um"] = 1e3 * np.interp(n, g["revolutions"], g["wear_depth_mm"])
     history["giwm_mean_pressure_MPa"] = np.interp(n, g["revolutions"], g["mean_pressure_MPa"])
     for column in ("wear_depth_um", "max_pressure_MPa", "mean_pressure_MPa"):

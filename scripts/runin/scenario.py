@@ -609,6 +609,16 @@ def _rolling_sliding_defaults(name: str, case: dict, profile: str) -> dict:
     geometry.setdefault("depth", span)
     mesh.setdefault("far_size", geometry["width"] / 8.0)
     solver = case.setdefault("solver", {})
+    saved = get(case, "output.saved_revolutions")
+    if saved:
+        total = int(case["motion"]["revolutions"])
+        if max(saved) > total:
+            raise ScenarioError(name, "output.saved_revolutions", saved,
+                                f"expected revolutions within the run (motion.revolutions = {total})")
+        blocks = len(set(saved) | {total})  # each saved state ends a block
+        if solver.setdefault("wear_blocks", blocks) != blocks:
+            raise ScenarioError(name, "solver.wear_blocks", solver["wear_blocks"],
+                                f"expected {blocks}: the saved revolutions end the blocks")
     solver.setdefault("wear_blocks", res["rolling_sliding_blocks"])
     solver.setdefault("stability_factor", 0.5)
     solver.setdefault("wear_step_fraction", res["wear_step_fraction"])
