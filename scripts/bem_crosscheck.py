@@ -13,8 +13,9 @@ R_x, R_y = rolling_sliding.radii(case)
 history, maps = bem.run(case["load"]["normal_force"], R_x, R_y, derived["contact_modulus"],
                         (derived["hertz_semi_axis_x"], derived["hertz_semi_axis_y"]),
                         case["wear"]["specific_wear_rate"], derived["slip"], int(case["motion"]["revolutions"]),
-                        derived["hertz_approach"], case["solver"]["wear_step_fraction"] / 2.0,
-                        stations=rolling_sliding.block_edges(case))
+                        derived["hertz_approach"], case["solver"]["wear_step_fraction"],  # the FE's bounds
+                        stations=rolling_sliding.block_edges(case),
+                        longest=max(1, int(case["solver"]["increment_fraction"] * case["motion"]["revolutions"])))
 history.to_csv(snakemake.output.history, index=False)
 maps.to_csv(snakemake.output.pressure, index=False)
 Path(snakemake.output.timing).write_text(json.dumps({"cross_check": time.perf_counter() - start,

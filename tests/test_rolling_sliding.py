@@ -50,7 +50,8 @@ def test_the_ball_wears_into_a_body_of_revolution_and_its_pressure_falls(rolling
 
 
 def test_halving_the_increments_changes_the_wear_by_under_1_percent(rolling_sliding_results):
-    coarse, fine = rolling_sliding_results.metrics(CASE), rolling_sliding_results.metrics("table51_half_steps")
+    coarse = rolling_sliding_results.metrics("table51_quick")
+    fine = rolling_sliding_results.metrics("table51_quick_half_steps")
     assert fine["increments"] > 1.7 * coarse["increments"]  # the block ends cut one increment each
     assert fine["wear_depth_um"] == pytest.approx(coarse["wear_depth_um"], rel=0.01)
     assert coarse["max_pressure_oscillation_ratio"] < 0.10
@@ -77,7 +78,7 @@ def test_the_row_integrals_are_exact_for_a_p1_pressure():
 
 def test_a_rigid_cylinder_raises_the_pressure_to_six_gpa_and_wears_faster(rolling_sliding_results):
     rigid = rolling_sliding_results.metrics("ch5_fe_table51_rigid")
-    elastic = rolling_sliding_results.metrics(CASE)
+    elastic = rolling_sliding_results.metrics("table51_quick")  # the same mesh resolution
     assert rigid["hertz_max_pressure_MPa"] == pytest.approx(6004, rel=0.001)
     assert rigid["initial_max_pressure_MPa"] == pytest.approx(rigid["hertz_max_pressure_MPa"], rel=0.05)
     # dh/dn on the centre streamline of a Hertz contact = k_D slip 3 F / (4 a_y): the narrower

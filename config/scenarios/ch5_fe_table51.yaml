@@ -25,3 +25,6 @@ motion:
 friction: 0.6
 wear:
   specific_wear_rate: 1e-5 mm^3/(N*m)
+output:
+  # the states of Fig. 5.11 (pressure maps, profiles, fields); each ends a wear block
+  saved_revolutions: [500, 1000]

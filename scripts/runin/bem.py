@@ -16,7 +16,8 @@ larger semi-axis each way (measured on Table 5.1: 12 semi-axes change p_max by 0
 Wear: each revolution the grid column at lateral position y wears by
 k_D slip sum_x p(x, y) dx (thesis eq. 5.3-5.4), the whole column alike (a body of
 revolution), with increments of whole revolutions that wear at most `cap` times the
-elastic approach plus the wear depth (the FE loop's cap rule). Units: mm, N, MPa.
+elastic approach plus the wear depth (the FE loop's cap rule) and span at most `longest`
+revolutions. Units: mm, N, MPa.
 """
 from __future__ import annotations
 
@@ -28,11 +29,13 @@ import pandas as pd
 
 def run(force: float, radius_x: float, radius_y: float, E_star: float, semi_axes: tuple[float, float],
         wear_rate: float, slip: float, revolutions: int, approach: float, cap: float,
-        points_per_semi_axis: int = 16, domain_factor: float = 8.0, stations: list[int] | None = None):
+        points_per_semi_axis: int = 16, domain_factor: float = 8.0, stations: list[int] | None = None,
+        longest: int | None = None):
     """The wear loop on Tamaas: returns the history (one row per increment, the fresh body
     first: revolutions, wear_depth_um, max_pressure_MPa, mean_pressure_MPa,
     contact_semi_axis_x_mm, contact_semi_axis_y_mm, contact_area_mm2) and the pressure maps
-    (x_mm, y_mm >= 0, p_MPa) at the revolutions of `stations` (each one is hit exactly)."""
+    (x_mm, y_mm >= 0, p_MPa) at the revolutions of `stations` (each one is hit exactly);
+    no increment spans more than `longest` revolutions."""
     import tamaas as tm
 
     tm.set_log_level(tm.LogLevel.error)
@@ -66,7 +69,7 @@ def run(force: float, radius_x: float, radius_y: float, E_star: float, semi_axes
         if done >= revolutions:
             return pd.DataFrame(rows), pd.concat(maps, ignore_index=True)
         per_rev = wear_rate * slip * p.sum(axis=0) * spacing  # dh/dn of each column [mm]
-        dn = max(1, math.floor(cap * (approach + wear.max()) / per_rev.max()))
+        dn = max(1, math.floor(min(cap * (approach + wear.max()) / per_rev.max(), longest or math.inf)))
         dn = min(dn, min(t for t in targets if t > done) - done)
         wear += per_rev * dn
         done += dn

@@ -420,11 +420,12 @@ def fe_rolling_sliding(path, history: pd.DataFrame, summary: dict, title: str) -
     _save(fig, path)
 
 
-def pressure_maps(path, pressure: pd.DataFrame, title: str, count: int = 3) -> None:
-    """Contact pressure over the quarter contact (x >= 0, y >= 0) at `count` saved states,
-    first, middle and last (thesis Fig. 5.11), on one colour scale."""
+def pressure_maps(path, pressure: pd.DataFrame, title: str, most: int = 4) -> None:
+    """Contact pressure over the quarter contact (x >= 0, y >= 0) at every saved state, or
+    the first, middle and last of more than `most` (thesis Fig. 5.11, 5.15), on one colour
+    scale."""
     states = sorted(pressure["revolutions"].unique())
-    chosen = [states[i] for i in sorted({0, len(states) // 2, len(states) - 1})][:count]
+    chosen = states if len(states) <= most else [states[i] for i in sorted({0, len(states) // 2, len(states) - 1})]
     fig, axes = plt.subplots(1, len(chosen), figsize=(3.6 * len(chosen) + 0.8, 3.6), squeeze=False)
     top = pressure["p_MPa"].max()
     for ax, n in zip(axes[0], chosen):

@@ -30,7 +30,9 @@ Increment control: a wear perturbation dh on the rows changes the pressure by
 adds dn k_D slip S dp (S the row integrals). The update decays without oscillating while
 dn k_D slip rho < 1, rho the spectral radius of S W^-1 C_AA^-1 L (about 2 a E* / h_e: the
 streamline form of ds < c h_e / (k_D E*)). Each increment takes whole revolutions,
-    dn = min(c / (k_D slip rho), cap (delta_0 + h_max) / (k_D slip q_max)), at least 1.
+    dn = min(c / (k_D slip rho), cap (delta_0 + h_max) / (k_D slip q_max), f N), at least 1,
+the last bound (a fraction f of the run's N revolutions) so that slow wear still gets a
+history of some resolution.
 Units: mm, N, MPa; k_D in mm^2/N.
 """
 from __future__ import annotations
@@ -48,7 +50,7 @@ from .freefem import run as run_freefem
 from .histories import contact_edge
 from .meshing import BlockMeshSpec, build_block_mesh
 from .static_contact import write_table
-from .wear import Compliance, contact_solve
+from .wear import Compliance, chained_rows, contact_solve
 
 
 def radii(case: dict) -> tuple[float, float]:
@@ -156,13 +158,13 @@ def motion_of(case: dict, derived: dict) -> Motion:
 
 
 def run_block(comp: Compliance, grid: Grid, gap_shape: np.ndarray, worn_before: np.ndarray, load: float,
-              motion: Motion, n_start: int, n_end: int, state: dict, control: tuple[float, float],
+              motion: Motion, n_start: int, n_end: int, state: dict, control: tuple[float, float, int],
               elastic_approach: float):
     """Wear increments from revolution n_start to n_end on the compliance of the body worn
     by `worn_before` (per row [mm], already in the mesh). `gap_shape` is the gap at zero
     approach per DOF (paraboloid minus the undeformed heights). Returns the history rows (the
     first at n_start), the worn depth per row at n_end, and the pressures at both ends."""
-    stability, cap = control
+    stability, cap, longest = control
     S = grid.integrals(comp)
     worn = np.zeros(len(grid.rows))  # wear of this block, per row
     n, step, s = n_start, state["step"], state["sliding_distance_mm"]
@@ -198,7 +200,7 @@ def run_block(comp: Compliance, grid: Grid, gap_shape: np.ndarray, worn_before: 
             radius_by_set[key] = stability_radius(comp, grid, S, active)
         dn_stable = stability / (motion.wear_rate * motion.slip * radius_by_set[key])
         dn_cap = cap * (elastic_approach + total.max()) / per_rev.max()
-        dn = int(min(max(1, math.floor(min(dn_stable, dn_cap))), n_end - n))
+        dn = int(min(max(1, math.floor(min(dn_stable, dn_cap, longest))), n_end - n))
         worn = worn + per_rev * dn
         s += 2.0 * shape["a_x"] * motion.slip * dn  # a point of the centre row slides 2 a_x slip per revolution
         n += dn
@@ -257,7 +259,8 @@ def solve_block(case: dict, derived: dict, k: int, previous: Path | None, out: P
     solver = case["solver"]
     rows, worn_end, p_start, p_end = run_block(
         comp, grid, gap_shape, worn_rows, load, motion_of(case, derived), state["revolutions"], edges[k], state,
-        (solver["stability_factor"], solver["wear_step_fraction"]), derived["hertz_approach"])
+        (solver["stability_factor"], solver["wear_step_fraction"],
+         max(1, math.floor(solver["increment_fraction"] * case["motion"]["revolutions"]))), derived["hertz_approach"])
     rows.insert(1, "block", k)
     rows["mesh_min_quality"] = stats.min_quality
     rows["mesh_tetrahedra"] = stats.triangles
@@ -292,23 +295,13 @@ def collect(case: dict, derived: dict, blocks: list[Path], bem_history: pd.DataF
 
     R, F = case["geometry"]["radius"], case["load"]["normal_force"]
     R_y = radii(case)[1]
-    histories, pressures, profiles, remesh = [], [], [], []
-    previous_end = None
-    for k, block in enumerate(blocks, start=1):
-        rows = pd.read_csv(block / "rows.csv")
-        if previous_end is not None:
-            first = rows.iloc[0]
-            remesh.append({"block": k, "revolutions": int(first["revolutions"]),
-                           "max_pressure_change": float(first["max_pressure_MPa"] / previous_end["max_pressure_MPa"] - 1),
-                           "contact_area_change": float(first["contact_area_mm2"] / previous_end["contact_area_mm2"] - 1)})
-            rows = rows.iloc[1:]
-        else:
-            pressures.append(pd.read_csv(block / "pressure_start.csv").assign(step=0, revolutions=0))
-            y = np.unique(pd.read_csv(block / "pressure_start.csv")["y_mm"])
-            profiles.append(_profile_rows(R_y, y, np.zeros_like(y), 0, 0, 0))
-        histories.append(rows)
-        previous_end = rows.iloc[-1]
-        step, n = int(previous_end["step"]), int(previous_end["revolutions"])
+    histories, remesh = chained_rows(blocks, "revolutions", "contact_area_mm2")
+    start = pd.read_csv(blocks[0] / "pressure_start.csv")
+    pressures = [start.assign(step=0, revolutions=0)]
+    y = np.unique(start["y_mm"])
+    profiles = [_profile_rows(R_y, y, np.zeros_like(y), 0, 0, 0)]
+    for k, (block, rows) in enumerate(zip(blocks, histories), start=1):
+        step, n = int(rows.iloc[-1]["step"]), int(rows.iloc[-1]["revolutions"])
         pressures.append(pd.read_csv(block / "pressure_end.csv").assign(step=step, revolutions=n))
         worn = pd.read_csv(block / "worn.csv")
         profiles.append(_profile_rows(R_y, worn["y_mm"].to_numpy(), worn["w_mm"].to_numpy(), step, k, n))
@@ -324,8 +317,7 @@ def collect(case: dict, derived: dict, blocks: list[Path], bem_history: pd.DataF
         history[f"bem_{column}"] = np.interp(n, bem_history["revolutions"], bem_history[column])
     pressure = pd.concat(pressures, ignore_index=True)[["step", "revolutions", "x_mm", "y_mm", "p_MPa"]]
     return {"history": history, "pressure": pressure, "profiles": pd.concat(profiles, ignore_index=True),
-            "remesh": pd.DataFrame(remesh, columns=["block", "revolutions", "max_pressure_change",
-                                                    "contact_area_change"])}
+            "remesh": remesh}
 
 
 def _profile_rows(R: float, y: np.ndarray, w: np.ndarray, step: int, block: int, revolutions: int) -> pd.DataFrame:

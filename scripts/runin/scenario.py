@@ -58,10 +58,12 @@ POSITIVE = {"geometry.radius", "geometry.radius_y", "geometry.counter_radius", "
 PROFILES = {
     "full": {"elements_per_contact": 12, "load_steps": 10, "unload_steps": 3, "wear_step_fraction": 0.01,
              "height_classes": 2400, "ehl_nodes": 351, "asperity_wear_fraction": 0.001,
-             "wear_blocks": 10, "rolling_step_fraction": 0.25, "rolling_sliding_blocks": 4},
+             "wear_blocks": 10, "rolling_step_fraction": 0.25, "rolling_sliding_blocks": 4,
+             "rolling_sliding_increment_fraction": 0.01},
     "quick": {"elements_per_contact": 6, "load_steps": 5, "unload_steps": 2, "wear_step_fraction": 0.04,
               "height_classes": 600, "ehl_nodes": 141, "asperity_wear_fraction": 0.004,
-              "wear_blocks": 8, "rolling_step_fraction": 0.5, "rolling_sliding_blocks": 2},
+              "wear_blocks": 8, "rolling_step_fraction": 0.5, "rolling_sliding_blocks": 2,
+              "rolling_sliding_increment_fraction": 0.04},
 }
 
 
@@ -436,18 +438,23 @@ def _giwm_defaults(name: str, case: dict, profile: str) -> dict:
             "hertz_approach": hz.approach}
 
 
+def _smooth_elastic_only(name: str, case: dict, loop: str) -> None:
+    """Refuse a rough or a plastic body in a wear loop that runs smooth elastic ones."""
+    if case.get("roughness", "none") != "none":
+        raise ScenarioError(name, "roughness", case["roughness"],
+                            f"not implemented in this version: the {loop} runs smooth bodies")
+    if case["material"].get("yield_stress") is not None:
+        raise ScenarioError(name, "material.yield_stress", case["material"]["yield_stress"],
+                            f"the {loop} of a plastic body is not implemented in this version")
+
+
 def _sliding_defaults(name: str, case: dict, profile: str) -> dict:
     """Defaults of a sliding_wear scenario (an elastic axisymmetric pin on a flat): those of its
     static contact, plus the blocks and the increment control of the wear loop."""
     if case["geometry"]["kind"] != "pin_on_flat" or case.get("dimension") != "axisymmetric":
         raise ScenarioError(name, "dimension", case.get("dimension"),
                             "not implemented in this version: sliding_wear runs an axisymmetric pin_on_flat")
-    if case.get("roughness", "none") != "none":
-        raise ScenarioError(name, "roughness", case["roughness"],
-                            "not implemented in this version: the sliding wear loop runs smooth pins")
-    if case["material"].get("yield_stress") is not None:
-        raise ScenarioError(name, "material.yield_stress", case["material"]["yield_stress"],
-                            "the wear loop of an elastic-plastic pin is not implemented in this version")
+    _smooth_elastic_only(name, case, "sliding wear loop")
     _required(name, case, "load.normal_force", "'15 N'")
     _required(name, case, "motion.sliding_distance", "'100 m'")
     _wear_rate(name, case)
@@ -580,12 +587,7 @@ def _rolling_sliding_defaults(name: str, case: dict, profile: str) -> dict:
         raise ScenarioError(name, "geometry.kind", geometry["kind"], f"rolling_sliding_wear models one of {sorted(kinds)}")
     if case.get("dimension") != "3d":
         raise ScenarioError(name, "dimension", case.get("dimension"), "rolling_sliding_wear runs in 3d")
-    if case.get("roughness", "none") != "none":
-        raise ScenarioError(name, "roughness", case["roughness"],
-                            "not implemented in this version: the rolling-sliding wear loop runs smooth bodies")
-    if case["material"].get("yield_stress") is not None:
-        raise ScenarioError(name, "material.yield_stress", case["material"]["yield_stress"],
-                            "the rolling-sliding wear loop of a plastic body is not implemented in this version")
+    _smooth_elastic_only(name, case, "rolling-sliding wear loop")
     R = _required(name, case, "geometry.radius", "'4 mm'")
     R_c = _required(name, case, "geometry.counter_radius", "'4 mm'")
     if geometry["kind"] == "ellipsoid_on_cylinder":
@@ -620,6 +622,7 @@ def _rolling_sliding_defaults(name: str, case: dict, profile: str) -> dict:
             raise ScenarioError(name, "solver.wear_blocks", solver["wear_blocks"],
                                 f"expected {blocks}: the saved revolutions end the blocks")
     solver.setdefault("wear_blocks", res["rolling_sliding_blocks"])
+    solver.setdefault("increment_fraction", res["rolling_sliding_increment_fraction"])
     solver.setdefault("stability_factor", 0.5)
     solver.setdefault("wear_step_fraction", res["wear_step_fraction"])
     solver.setdefault("tolerance", 1e-9)

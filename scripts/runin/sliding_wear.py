@@ -22,7 +22,7 @@ import pandas as pd
 from .freefem import run as run_freefem
 from .meshing import BodyMeshSpec, build_body_mesh, top_points
 from .static_contact import solver_options, write_table
-from .wear import Compliance, WearControl, run_block
+from .wear import Compliance, WearControl, chained_rows, run_block
 
 
 def block_edges(case: dict) -> list[float]:
@@ -124,23 +124,12 @@ def collect(case: dict, derived: dict, blocks: list[Path]) -> dict:
     from . import giwm
 
     R, F, k_D = case["geometry"]["radius"], case["load"]["normal_force"], case["wear"]["specific_wear_rate"]
-    histories, pressures, profiles, remesh = [], [], [], []
-    previous_end = None
-    for k, block in enumerate(blocks, start=1):
-        rows = pd.read_csv(block / "rows.csv")
-        if previous_end is not None:
-            first = rows.iloc[0]
-            remesh.append({"block": k, "sliding_distance_m": float(first["sliding_distance_m"]),
-                           "max_pressure_change": float(first["max_pressure_MPa"] / previous_end["max_pressure_MPa"] - 1),
-                           "contact_radius_change": float(first["contact_radius_mm"] / previous_end["contact_radius_mm"] - 1)})
-            rows = rows.iloc[1:]
-        else:
-            start = pd.read_csv(block / "pressure_start.csv")
-            pressures.append(start.assign(step=0))
-            profiles.append(_profile_rows(R, start["x_mm"].to_numpy(), 0.0 * start["x_mm"].to_numpy(), 0, 0))
-        histories.append(rows)
-        previous_end = rows.iloc[-1]
-        step = int(previous_end["step"])
+    histories, remesh = chained_rows(blocks, "sliding_distance_m", "contact_radius_mm")
+    start = pd.read_csv(blocks[0] / "pressure_start.csv")
+    pressures = [start.assign(step=0)]
+    profiles = [_profile_rows(R, start["x_mm"].to_numpy(), 0.0 * start["x_mm"].to_numpy(), 0, 0)]
+    for k, (block, rows) in enumerate(zip(blocks, histories), start=1):
+        step = int(rows.iloc[-1]["step"])
         pressures.append(pd.read_csv(block / "pressure_end.csv").assign(step=step))
         worn = pd.read_csv(block / "worn.csv")
         profiles.append(_profile_rows(R, worn["r_mm"].to_numpy(), worn["w_mm"].to_numpy(), step, k))
@@ -152,8 +141,7 @@ def collect(case: dict, derived: dict, blocks: list[Path]) -> dict:
     history["asymptote_wear_depth_um"] = 1e3 * giwm.worn_pin_depth(F, R, k_D, s_mm)
     pressure = pd.concat(pressures, ignore_index=True)[["step", "x_mm", "p_MPa"]]
     return {"history": history, "pressure": pressure, "profiles": pd.concat(profiles, ignore_index=True),
-            "remesh": pd.DataFrame(remesh, columns=["block", "sliding_distance_m", "max_pressure_change",
-                                                    "contact_radius_change"])}
+            "remesh": remesh}
 
 
 def _profile_rows(R: float, r: np.ndarray, w: np.ndarray, step: int, block: int) -> pd.DataFrame:

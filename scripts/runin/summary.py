@@ -51,6 +51,16 @@ def first_steady(x, y, threshold: float):
     return float(x[above[-1] + 1])
 
 
+def binned_first_steady(x, y, threshold: float, bins: int = 20):
+    """first_steady on the means of y over `bins` equal intervals of x: an FE history's
+    contact size (and with it the mean pressure) moves in steps of one node, and a remesh
+    shifts the pressure within one increment, so its raw rate of change is noise."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    index = np.minimum((x / x[-1] * bins).astype(int), bins - 1)
+    kept = [b for b in range(bins) if (index == b).any()]
+    return first_steady([x[index == b].mean() for b in kept], [y[index == b].mean() for b in kept], threshold)
+
+
 def giwm_metrics(case: dict, derived: dict, history: pd.DataFrame, threshold_per_m: float = 0.01) -> dict:
     """Final state of a GIWM pin, its distance to the worn-pin asymptote, running-in verdicts:
     the sliding distance from which the mean pressure, or the wear rate, changes by less
@@ -172,13 +182,7 @@ def wear_metrics(case: dict, derived: dict, history: pd.DataFrame, remesh: pd.Da
     mean pressure, or the wear rate, changes by less than `threshold_per_m` of its value per m
     (Ra: none on a smooth pin), evaluated on the means over 20 equal intervals of s."""
     final = history.iloc[-1]
-    # On the means over 20 equal intervals of s: the contact radius (and with it the mean
-    # pressure) moves in steps of one node, and a remesh shifts the pressure within one increment.
-    s = history["sliding_distance_m"].to_numpy()
-    bins = np.minimum((s / s[-1] * 20).astype(int), 19)
-    centres = np.array([s[bins == b].mean() for b in range(20) if (bins == b).any()])
-    verdicts = {name: first_steady(centres, [history[column][bins == b].mean() for b in range(20) if (bins == b).any()],
-                                   threshold_per_m)
+    verdicts = {name: binned_first_steady(history["sliding_distance_m"], history[column], threshold_per_m)
                 for name, column in (("mean_pressure_change", "mean_pressure_MPa"),
                                      ("wear_rate_change", "wear_rate_um_per_m"))}
     verdicts["Ra_change"] = None
@@ -223,10 +227,9 @@ def rolling_sliding_metrics(case: dict, derived: dict, history: pd.DataFrame, re
     fresh body, the wear depth and maximum pressure at the end), the stability indicators,
     and the running-in verdicts: the revolution from which the mean pressure, or the wear
     rate per revolution, changes by less than `threshold_per_rev` of its value per
-    revolution."""
+    revolution (on the means over 20 equal intervals of revolutions)."""
     final, first = history.iloc[-1], history.iloc[0]
-    n = history["revolutions"].iloc[1:]
-    verdicts = {name: first_steady(n, history[column].iloc[1:], threshold_per_rev)
+    verdicts = {name: binned_first_steady(history["revolutions"], history[column], threshold_per_rev)
                 for name, column in (("mean_pressure_change", "mean_pressure_MPa"),
                                      ("wear_rate_change", "wear_rate_um_per_rev"))}
     metrics = {column: float(final[column]) for column in (

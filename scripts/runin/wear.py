@@ -181,3 +181,23 @@ def run_block(comp: Compliance, worn_before: np.ndarray, load: float, wear_rate:
         worn = worn + wear_rate * np.where(active, p, 0.0) * ds
         s += ds
         step += 1
+
+
+def chained_rows(blocks: list[Path], position: str, size: str) -> tuple[list[pd.DataFrame], pd.DataFrame]:
+    """History rows of consecutive wear blocks, each later block's first row dropped (its
+    start on the new mesh repeats the previous block's end), and one remesh record per later
+    block: its `position` and the change of the largest pressure and of `size` (a history
+    column such as contact_radius_mm) from the previous block's end to the new mesh's start."""
+    histories, remesh, previous_end = [], [], None
+    change = size.rsplit("_", 1)[0] + "_change"
+    for k, block in enumerate(blocks, start=1):
+        rows = pd.read_csv(block / "rows.csv")
+        if previous_end is not None:
+            first = rows.iloc[0]
+            remesh.append({"block": k, position: first[position],
+                           "max_pressure_change": float(first["max_pressure_MPa"] / previous_end["max_pressure_MPa"] - 1),
+                           change: float(first[size] / previous_end[size] - 1)})
+            rows = rows.iloc[1:]
+        histories.append(rows)
+        previous_end = rows.iloc[-1]
+    return histories, pd.DataFrame(remesh, columns=["block", position, "max_pressure_change", change])
