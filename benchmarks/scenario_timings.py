@@ -32,7 +32,9 @@ def main(results: Path, out: Path) -> pd.DataFrame:
                      "freefem_s_per_solve": t["freefem"] / t["solves"] if t["solves"] else None,
                      # wear loops: the Archard increments and the rest of the time outside FreeFEM
                      "increments": t.get("increments"), "wear_update_s": t.get("wear_update"),
-                     "orchestration_s": t.get("orchestration")})
+                     "orchestration_s": t.get("orchestration"),
+                     # rolling-sliding wear: the Tamaas loop beside the FE one (a solver, not overhead)
+                     "cross_check_s": t.get("cross_check")})
     for path in sorted(results.glob("*/friction.json")):  # a sliding-wear scenario's friction solves
         friction = json.loads(path.read_text())
         rows.append({"scenario": f"{friction['scenario']} (friction solves)", "total_s": friction["job_s"],

@@ -94,8 +94,8 @@ def table51(**overrides) -> dict:
 
 @pytest.fixture(scope="session")
 def rolling_sliding_results(tmp_path_factory) -> Results:
-    """The 3D FE rolling-sliding loop at the quick profile's blocks and increments: Table 5.1
-    on its full-resolution mesh (12 elements per contact semi-axis), on the quick mesh with
+    """The 3D FE rolling-sliding loop at the quick profile's increments: Table 5.1 on its
+    full-resolution mesh (12 elements per contact semi-axis) in one block, on the quick mesh with
     the increment bounds as they are and halved, and the rigid-cylinder variant as
     shipped. MUMPS: the full mesh's 3D compliance takes 25 s per block with it and 130 s
     with UMFPACK, and no test here compares runs to the last bit."""
@@ -103,7 +103,8 @@ def rolling_sliding_results(tmp_path_factory) -> Results:
     extra = folder / "extra.yaml"
     halved = {"solver.stability_factor": 0.25, "solver.wear_step_fraction": 0.02, "solver.increment_fraction": 0.02}
     extra.write_text(yaml.safe_dump({"scenarios": {
-        "table51": table51(**{"mesh.elements_per_contact": 12}), "table51_quick": table51(),
+        "table51": table51(**{"mesh.elements_per_contact": 12, "output.saved_revolutions": [1000]}),
+        "table51_quick": table51(),
         "table51_quick_half_steps": table51(**halved)}}))
     return _checked_run(folder, ["table51", "table51_quick", "table51_quick_half_steps", "ch5_fe_table51_rigid"],
                         "quick", extra, bitwise=False)

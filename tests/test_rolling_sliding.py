@@ -45,8 +45,8 @@ def test_the_ball_wears_into_a_body_of_revolution_and_its_pressure_falls(rolling
     last = profiles[profiles["revolutions"] == 1000].sort_values("y_mm")
     assert (np.diff(last["wear_um"]) <= 1e-12).all()  # deepest on the centre streamline
     assert last["wear_um"].iloc[-1] == 0.0  # and none outside the track
-    pressure = pd.read_csv(rolling_sliding_results.path(CASE, "pressure.csv"))
-    assert sorted(pressure["revolutions"].unique()) == [0, 500, 1000]
+    pressure = pd.read_csv(rolling_sliding_results.path("table51_quick", "pressure.csv"))
+    assert sorted(pressure["revolutions"].unique()) == [0, 500, 1000]  # the states of Fig. 5.11
 
 
 def test_halving_the_increments_changes_the_wear_by_under_1_percent(rolling_sliding_results):
@@ -58,8 +58,8 @@ def test_halving_the_increments_changes_the_wear_by_under_1_percent(rolling_slid
 
 
 def test_each_block_starts_from_the_previous_one_on_its_worn_mesh(rolling_sliding_results):
-    m = rolling_sliding_results.metrics(CASE)
-    blocks = sorted((rolling_sliding_results.folder / CASE / "work" / "wear").glob("block_*"))
+    m = rolling_sliding_results.metrics("table51_quick")
+    blocks = sorted((rolling_sliding_results.folder / "table51_quick" / "work" / "wear").glob("block_*"))
     states = [json.loads((b / "state.json").read_text()) for b in blocks]
     assert [s["revolutions"] for s in states] == [500, 1000]
     assert m["fe_start_max_pressure_change"] < 1e-9  # FreeFEM's solve of the worn mesh = the compliance solve

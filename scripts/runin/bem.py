@@ -10,8 +10,9 @@ Half-space assumptions, where the FE model differs: the body is infinite in dept
 extent (the FE block is about 30 contact semi-axes wide and deep, clamped at the bottom),
 the surface is flat to first order (the gap's slopes, a/R of a few per cent, are ignored,
 as in Hertz theory), and the domain is periodic: the grid spans `domain_factor` times the
-larger semi-axis each way (measured on Table 5.1: 12 semi-axes change p_max by 0.09 %, and
-24 points per semi-axis instead of 16 by 0.002 %).
+semi-axis along each direction (measured: 12 semi-axes instead of 8 change p_max by 0.16 %
+and the final wear by 0.03 % for Table 5.1, by 0.18 % and 1.1 % for the elongated Table 5.2
+contact; 24 points per semi-axis instead of 16 change p_max by 0.002 %).
 
 Wear: each revolution the grid column at lateral position y wears by
 k_D slip sum_x p(x, y) dx (thesis eq. 5.3-5.4), the whole column alike (a body of
@@ -41,27 +42,26 @@ def run(force: float, radius_x: float, radius_y: float, E_star: float, semi_axes
     tm.set_log_level(tm.LogLevel.error)
     a_x, a_y = semi_axes
     spacing = min(a_x, a_y) / points_per_semi_axis
-    n = 2 * int(math.ceil(domain_factor * max(a_x, a_y) / spacing / 2))
-    size = n * spacing
-    model = tm.ModelFactory.createModel(tm.model_type.basic_2d, [size, size], [n, n])
+    n_x, n_y = (2 * int(math.ceil(domain_factor * a / spacing / 2)) for a in (a_x, a_y))
+    size_x, size_y = n_x * spacing, n_y * spacing
+    model = tm.ModelFactory.createModel(tm.model_type.basic_2d, [size_x, size_y], [n_x, n_y])
     model.E, model.nu = E_star, 0.0  # E* = E / (1 - nu^2) with nu = 0
-    coords = (np.arange(n) - n // 2) * spacing
-    X, Y = np.meshgrid(coords, coords, indexing="ij")
+    x, y = (np.arange(n_x) - n_x // 2) * spacing, (np.arange(n_y) - n_y // 2) * spacing
+    X, Y = np.meshgrid(x, y, indexing="ij")
     paraboloid = X**2 / (2.0 * radius_x) + Y**2 / (2.0 * radius_y)
-    centre = n // 2
-    wear = np.zeros(n)  # per column y
+    wear = np.zeros(n_y)  # per column y
     targets = sorted(set(stations or []) | {revolutions})
     rows, maps, done = [], [], 0
     while True:
         surface = -(paraboloid + wear[None, :])  # Tamaas presses the rigid surface's heights
         solver = tm.PolonskyKeerRey(model, surface, 1e-12)
-        solver.solve(force / size**2)
-        p = np.asarray(model.traction).reshape(n, n)
+        solver.solve(force / (size_x * size_y))
+        p = np.asarray(model.traction).reshape(n_x, n_y)
         in_contact = p > 0.0
         rows.append({"revolutions": done, "wear_depth_um": 1e3 * wear.max(), "max_pressure_MPa": float(p.max()),
                      "mean_pressure_MPa": float(p[in_contact].mean()),
-                     "contact_semi_axis_x_mm": _half_length(coords, p[:, centre]),
-                     "contact_semi_axis_y_mm": _half_length(coords, p[centre, :]),
+                     "contact_semi_axis_x_mm": _half_length(x, p[:, n_y // 2]),
+                     "contact_semi_axis_y_mm": _half_length(y, p[n_x // 2, :]),
                      "contact_area_mm2": float(in_contact.sum() * spacing**2)})
         if done in targets:
             quarter = (X >= 0) & (Y >= 0)
