@@ -18,7 +18,8 @@ zone is a regular grid (meshing.BlockMeshSpec.structured_top), so the streamline
 y = const are grid rows, and q is the trapezoid rule along a row, exact for the P1
 pressure.
 
-Blocks: block k (1..n) covers revolutions n_(k-1)..n_k (equal blocks). It meshes the flat
+Blocks: block k (1..n) covers revolutions n_(k-1)..n_k (equal blocks, or blocks ending at
+the revolutions of output.saved_revolutions). It meshes the flat
 block, FreeFEM moves its nodes down by the worn depth and writes the compliance C of the
 zone's surface DOFs (compliance3d.edp); each increment is then an exact contact solve on C
 (wear.contact_solve) and an Archard update. Its files (work/wear/block_KK/): worn.csv (y_mm,
@@ -169,12 +170,12 @@ def run_block(comp: Compliance, grid: Grid, gap_shape: np.ndarray, worn_before: 
     worn = np.zeros(len(grid.rows))  # wear of this block, per row
     n, step, s = n_start, state["step"], state["sliding_distance_mm"]
     active, rows, start_pressure, radius_by_set = None, [], None, {}
+    edge = np.concatenate([[idx[-1] for idx in grid.rows], grid.rows[-1]])  # the zone's DOFs at x and y ends
     while True:
         contact = contact_solve(comp, gap_shape + worn[grid.row_of], load, active)
         active = contact.active
         p = np.divide(contact.force, comp.weight) * active
-        edge = np.array([idx[-1] for idx in grid.rows])
-        if active[edge].any() or active[grid.rows[-1]].any():
+        if active[edge].any():
             raise RuntimeError(f"the contact reached the edge of the compliance zone at revolution {n}: "
                                "use more wear blocks (solver.wear_blocks) or a wider zone (mesh.zone_factor_y)")
         shape = contact_shape(comp, grid, p, active)
