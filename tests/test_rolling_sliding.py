@@ -89,10 +89,8 @@ def test_a_rigid_cylinder_raises_the_pressure_to_six_gpa_and_wears_faster(rollin
 
 def test_saved_revolutions_end_the_blocks_and_a_contradicting_block_count_is_refused():
     import yaml
-
     from conftest import ROOT
     from runin import scenario as scn
-
     raw = yaml.safe_load((ROOT / "config" / "scenarios" / "ch5_fe_table52.yaml").read_text())
     case, _ = scn.resolve("ch5_fe_table52", raw, "quick")
     assert rolling_sliding.block_edges(case) == [0, 3000, 6000, 10000] and case["solver"]["wear_blocks"] == 3
