@@ -140,6 +140,13 @@ class HertzElliptic:
     approach: float  # delta [mm]
 
 
+def crossed_radii(radius: float, counter_radius: float, radius_y: float | None = None) -> tuple[float, float]:
+    """Principal radii (R_x, R_y) [mm] of the gap between a ball or ellipsoid (radius R along
+    the rolling direction x, radius_y across, default R) and a cylinder of radius R_c whose
+    axis runs along y: 1/R_x = 1/R + 1/R_c, R_y = radius_y (Johnson 1985, eq. 3.33)."""
+    return radius * counter_radius / (radius + counter_radius), radius if radius_y is None else radius_y
+
+
 def hertz_elliptic(force: float, radius_x: float, radius_y: float, E_star: float) -> HertzElliptic:
     """Elliptical Hertz contact (Johnson 1985, eq. 3.33-3.36): the gap A x^2 + B y^2 with
     A = 1/(2 R_x), B = 1/(2 R_y). With semi-axes a >= b (b along the larger curvature) and

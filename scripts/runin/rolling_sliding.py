@@ -47,19 +47,18 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from .analytic import crossed_radii
 from .freefem import run as run_freefem
-from .histories import contact_edge
+from .histories import contact_edge, read_info
 from .meshing import BlockMeshSpec, build_block_mesh
 from .static_contact import write_table
-from .wear import Compliance, chained_rows, contact_solve
+from .wear import Compliance, chained_rows, contact_solve, nodal_pressure
 
 
 def radii(case: dict) -> tuple[float, float]:
-    """Principal radii [mm] of the gap: R_x = 1/(1/R + 1/R_c) along the rolling direction,
-    R_y (the ball's radius, or the ellipsoid's geometry.radius_y) across."""
+    """Principal radii (R_x, R_y) [mm] of the scenario's gap (analytic.crossed_radii)."""
     geometry = case["geometry"]
-    R, R_c = geometry["radius"], geometry["counter_radius"]
-    return R * R_c / (R + R_c), geometry.get("radius_y", R)
+    return crossed_radii(geometry["radius"], geometry["counter_radius"], geometry.get("radius_y"))
 
 
 def block_edges(case: dict) -> list[int]:
@@ -76,11 +75,14 @@ def block_edges(case: dict) -> list[int]:
 @dataclass(frozen=True)
 class Grid:
     """The compliance DOFs as a regular grid: row index of each DOF, the rows' lateral
-    positions y [mm], and each row's DOFs in increasing x."""
+    positions y [mm], each row's DOFs in increasing x, the column x = 0 (each row's first
+    DOF) and the DOFs at the zone's ends in x and y."""
 
     row_of: np.ndarray
     y: np.ndarray
     rows: list[np.ndarray]
+    column: np.ndarray
+    edge: np.ndarray
 
     @classmethod
     def of(cls, comp: Compliance, spacing_y: float) -> "Grid":
@@ -88,7 +90,8 @@ class Grid:
         if np.abs(comp.lateral - row_of * spacing_y).max() > 1e-6 * spacing_y:
             raise RuntimeError("the compliance DOFs do not lie on the rows of a regular grid")
         rows = [np.flatnonzero(row_of == j)[np.argsort(comp.x[row_of == j])] for j in range(row_of.max() + 1)]
-        return cls(row_of, spacing_y * np.arange(len(rows)), rows)
+        edge = np.concatenate([[idx[-1] for idx in rows], rows[-1]])
+        return cls(row_of, spacing_y * np.arange(len(rows)), rows, np.array([idx[0] for idx in rows]), edge)
 
     def integrals(self, comp: Compliance) -> np.ndarray:
         """S: q(y_j) = S[j] @ p, the integral of the P1 pressure along row j over -x..x [mm]."""
@@ -116,10 +119,8 @@ def stability_radius(comp: Compliance, grid: Grid, S: np.ndarray, active: np.nda
 def contact_shape(comp: Compliance, grid: Grid, p: np.ndarray, active: np.ndarray) -> dict:
     """Semi-axes [mm] along x (centre row) and y (column x = 0), and the area [mm^2]:
     4 times the integral over y of each row's half length (contact_edge), closing at a_y."""
-    rows = grid.rows
-    a_x = [contact_edge(comp.x[idx], p[idx], active[idx].astype(float)) for idx in rows]
-    column = np.array([idx[0] for idx in rows])  # the DOF at x = 0 of each row
-    a_y = contact_edge(grid.y, p[column], active[column].astype(float))
+    a_x = [contact_edge(comp.x[idx], p[idx], active[idx].astype(float)) for idx in grid.rows]
+    a_y = contact_edge(grid.y, p[grid.column], active[grid.column].astype(float))
     inside = grid.y < a_y
     y = np.append(grid.y[inside], a_y)
     half = np.append(np.array(a_x)[inside], 0.0)
@@ -131,9 +132,8 @@ def pressure_oscillation(comp: Compliance, grid: Grid, p: np.ndarray, shape: dic
     centre row and the column x = 0 inside `inner` times the semi-axes, over the mean
     pressure there: the node-to-node checkerboard of an unstable explicit wear update (a
     smooth distribution's own slope does not count, unlike a first difference)."""
-    column = np.array([idx[0] for idx in grid.rows])
     deviations, values = [], []
-    for idx, coord, a in ((grid.rows[0], comp.x[grid.rows[0]], shape["a_x"]), (column, grid.y, shape["a_y"])):
+    for idx, coord, a in ((grid.rows[0], comp.x[grid.rows[0]], shape["a_x"]), (grid.column, grid.y, shape["a_y"])):
         q = p[idx][coord <= inner * a]
         if q.size >= 3:
             deviations.append(np.abs(q[1:-1] - 0.5 * (q[:-2] + q[2:])).max())
@@ -170,12 +170,11 @@ def run_block(comp: Compliance, grid: Grid, gap_shape: np.ndarray, worn_before: 
     worn = np.zeros(len(grid.rows))  # wear of this block, per row
     n, step, s = n_start, state["step"], state["sliding_distance_mm"]
     active, rows, start_pressure, radius_by_set = None, [], None, {}
-    edge = np.concatenate([[idx[-1] for idx in grid.rows], grid.rows[-1]])  # the zone's DOFs at x and y ends
     while True:
         contact = contact_solve(comp, gap_shape + worn[grid.row_of], load, active)
         active = contact.active
-        p = np.divide(contact.force, comp.weight) * active
-        if active[edge].any():
+        p = nodal_pressure(comp, contact.force)
+        if active[grid.edge].any():
             raise RuntimeError(f"the contact reached the edge of the compliance zone at revolution {n}: "
                                "use more wear blocks (solver.wear_blocks) or a wider zone (mesh.zone_factor_y)")
         shape = contact_shape(comp, grid, p, active)
@@ -271,7 +270,6 @@ def solve_block(case: dict, derived: dict, k: int, previous: Path | None, out: P
         pd.DataFrame({"x_mm": comp.x, "y_mm": comp.lateral, "p_MPa": p}).to_csv(out / f"{name}.csv", index=False)
     last = rows.iloc[-1]
     fe_steps = pd.read_csv(fe / "steps.tsv", sep="\t")
-    info = dict(line.split() for line in (fe / "info.txt").read_text().splitlines())
     (out / "state.json").write_text(json.dumps({
         "revolutions": edges[k], "step": int(last["step"]), "sliding_distance_mm": 1e3 * float(last["sliding_distance_m"]),
         "semi_axis_y_mm": float(last["contact_semi_axis_y_mm"]),
@@ -280,7 +278,7 @@ def solve_block(case: dict, derived: dict, k: int, previous: Path | None, out: P
         "fe_approach_um": 1e3 * float(fe_steps["delta_mm"].iloc[0]),
         "compliance_max_pressure_MPa": float(rows["max_pressure_MPa"].iloc[0]),
         "compliance_approach_um": float(rows["interference_um"].iloc[0]),
-        "dofs": int(info["ndof"]), "compliance_dofs": int(comp.x.size), "grid_rows": len(grid.rows),
+        "dofs": read_info(fe)["ndof"], "compliance_dofs": int(comp.x.size), "grid_rows": len(grid.rows),
         "increments": int(len(rows) - 1)}, indent=1))
     return {"freefem": freefem, "meshing": meshing, "wear_update": time.perf_counter() - t_job - meshing - freefem,
             "solves": 1}

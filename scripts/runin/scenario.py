@@ -548,7 +548,7 @@ def _giwm_rolling_defaults(name: str, case: dict, profile: str) -> dict:
     slip = _slip(name, case)
     case.setdefault("solver", {}).setdefault("wear_step_fraction", PROFILES[profile]["wear_step_fraction"])
     E_star = _contact_modulus(name, case)
-    hz = analytic.hertz_elliptic(F, R * R_c / (R + R_c), R, E_star)
+    hz = analytic.hertz_elliptic(F, *analytic.crossed_radii(R, R_c), E_star)
     return {"contact_modulus": E_star, "hertz_semi_axis_x": hz.semi_axis_x, "hertz_semi_axis_y": hz.semi_axis_y,
             "hertz_max_pressure": hz.max_pressure, "hertz_approach": hz.approach, "slip": slip}
 
@@ -597,8 +597,7 @@ def _rolling_sliding_defaults(name: str, case: dict, profile: str) -> dict:
     if not float(case["motion"]["revolutions"]).is_integer():
         raise ScenarioError(name, "motion.revolutions", case["motion"]["revolutions"], "expected whole revolutions")
     E_star = _contact_modulus(name, case)
-    R_x, R_y = R * R_c / (R + R_c), geometry.get("radius_y", R)
-    hz = analytic.hertz_elliptic(F, R_x, R_y, E_star)
+    hz = analytic.hertz_elliptic(F, *analytic.crossed_radii(R, R_c, geometry.get("radius_y")), E_star)
     res = PROFILES[profile]
     mesh = case.setdefault("mesh", {})
     n = mesh.setdefault("elements_per_contact", res["elements_per_contact"])
