@@ -77,10 +77,19 @@ def scenario_files(name):
 CODE = sorted(str(p) for p in [*(ROOT / "scripts" / "runin").glob("*.py"), *(ROOT / "freefem").rglob("*.*dp")])
 
 
+def family(name):
+    """A scenario's family of rules: its model, or rough_rolling_sliding_wear for a
+    rolling_sliding_wear case with asperities (runin.rough_rolling_sliding)."""
+    model = case(name)["model"]
+    if model == "rolling_sliding_wear" and case(name).get("roughness", "none") != "none":
+        return "rough_rolling_sliding_wear"
+    return model
+
+
 def names_of(model):
-    """Regular expression matching the names of the run scenarios of `model` (a rule's
-    wildcard constraint: each model family has its own rules for the same output files)."""
+    """Regular expression matching the names of the run scenarios of the family `model` (a
+    rule's wildcard constraint: each family has its own rules for the same output files)."""
     import re
 
-    names = [name for name in RUN if case(name)["model"] == model]
+    names = [name for name in RUN if family(name) == model]
     return "|".join(re.escape(name) for name in names) if names else "(?!)"

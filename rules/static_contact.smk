@@ -25,7 +25,8 @@ STATIC_PLOTS = ["pressure", "history", "profiles", "stress_depth"]
 MODEL_PLOTS = {"static_contact": STATIC_PLOTS, "rolling_contact": ["rolling"], "giwm_sliding": ["wear"],
                "giwm_rolling_sliding": ["wear"], "sliding_wear": ["wear", "pressure_distributions"],
                "lubricated_running_in": ["load_sharing", "ehl_film"],
-               "rolling_sliding_wear": ["wear", "pressure_maps", "worn_profiles"]}
+               "rolling_sliding_wear": ["wear", "pressure_maps", "worn_profiles"],
+               "rough_rolling_sliding_wear": ["wear", "asperities", "pressure_maps", "worn_profiles"]}
 
 
 def final_outputs():
@@ -35,7 +36,7 @@ def final_outputs():
         outputs.append(f"{RESULTS}/{name}/summary.json")
         if model == "giwm_rolling_sliding" and is_sweep_member(name):
             continue
-        outputs += [f"{RESULTS}/{name}/{plot}.png" for plot in MODEL_PLOTS[model]]
+        outputs += [f"{RESULTS}/{name}/{plot}.png" for plot in MODEL_PLOTS[family(name)]]
         if model == "static_contact" and has_mesh_study(name):
             outputs.append(f"{RESULTS}/{name}/mesh_study.png")
         if model == "sliding_wear" and case(name).get("friction"):

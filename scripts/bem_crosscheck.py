@@ -1,5 +1,6 @@
 """Snakemake job: the rolling-sliding wear loop on Tamaas' boundary elements (runin.bem), the
-FE loop's independent cross-check: bem.csv (history), bem_pressure.csv (maps), timing."""
+FE loop's independent cross-check: bem.csv (history), bem_pressure.csv (maps), timing; for
+a rough ball (runin.rough_rolling_sliding) also bem_asperities.csv."""
 import json
 import time
 from pathlib import Path
@@ -9,13 +10,17 @@ from runin import scenario as scn
 
 name, case, derived = scn.load_resolved(snakemake.input.resolved)
 start = time.perf_counter()
-R_x, R_y = rolling_sliding.radii(case)
-history, maps = bem.run(case["load"]["normal_force"], R_x, R_y, derived["contact_modulus"],
-                        (derived["hertz_semi_axis_x"], derived["hertz_semi_axis_y"]),
-                        case["wear"]["specific_wear_rate"], derived["slip"], int(case["motion"]["revolutions"]),
-                        derived["hertz_approach"], case["solver"]["wear_step_fraction"],  # the FE's bounds
-                        stations=rolling_sliding.block_edges(case),
-                        longest=max(1, int(case["solver"]["increment_fraction"] * case["motion"]["revolutions"])))
+if case.get("roughness", "none") != "none":
+    history, asperities, maps = bem.rough_run(case, derived)
+    asperities.to_csv(snakemake.output.asperities, index=False)
+else:
+    R_x, R_y = rolling_sliding.radii(case)
+    history, maps = bem.run(case["load"]["normal_force"], R_x, R_y, derived["contact_modulus"],
+                            (derived["hertz_semi_axis_x"], derived["hertz_semi_axis_y"]),
+                            case["wear"]["specific_wear_rate"], derived["slip"], int(case["motion"]["revolutions"]),
+                            derived["hertz_approach"], case["solver"]["wear_step_fraction"],  # the FE's bounds
+                            stations=rolling_sliding.block_edges(case),
+                            longest=max(1, int(case["solver"]["increment_fraction"] * case["motion"]["revolutions"])))
 history.to_csv(snakemake.output.history, index=False)
 maps.to_csv(snakemake.output.pressure, index=False)
 Path(snakemake.output.timing).write_text(json.dumps({"cross_check": time.perf_counter() - start,

@@ -1,16 +1,20 @@
 """Snakemake job: one block of a wear loop (mesh, FreeFEM, Archard increments): a sliding pin
-(runin.sliding_wear) or a rolling-sliding body (runin.rolling_sliding)."""
+(runin.sliding_wear), a rolling-sliding body (runin.rolling_sliding) or a rough one
+(runin.rough_rolling_sliding)."""
 import json
 from pathlib import Path
 
-from runin import provenance, rolling_sliding, sliding_wear
+from runin import provenance, rolling_sliding, rough_rolling_sliding, sliding_wear
 from runin import scenario as scn
 
 name, case, derived = scn.load_resolved(snakemake.input.resolved)
 k = int(snakemake.wildcards.block)
 out = Path(snakemake.output.state).parent
 previous = Path(snakemake.input.previous[0]).parent if k > 1 else None
-loop = rolling_sliding if case["model"] == "rolling_sliding_wear" else sliding_wear
+if case["model"] != "rolling_sliding_wear":
+    loop = sliding_wear
+else:
+    loop = rolling_sliding if case.get("roughness", "none") == "none" else rough_rolling_sliding
 timing = loop.solve_block(case, derived, k, previous, out, Path(snakemake.log[0]))
 timing["job_s"] = provenance.process_age()
 Path(snakemake.output.timing).write_text(json.dumps(timing))

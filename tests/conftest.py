@@ -82,14 +82,19 @@ def quick_results(tmp_path_factory) -> Results:
     return _checked_run(folder, QUICK_RUN, "quick", extra)
 
 
-def table51(**overrides) -> dict:
-    """ch5_fe_table51 with dotted-key overrides."""
+def shipped(name: str, **overrides) -> dict:
+    """The shipped scenario `name` (config/scenarios) with dotted-key overrides."""
     from runin.scenario import put
 
-    raw = yaml.safe_load((ROOT / "config" / "scenarios" / "ch5_fe_table51.yaml").read_text())
+    raw = yaml.safe_load((ROOT / "config" / "scenarios" / f"{name}.yaml").read_text())
     for key, value in overrides.items():
         put(raw, key, value)
     return raw
+
+
+def table51(**overrides) -> dict:
+    """ch5_fe_table51 with dotted-key overrides."""
+    return shipped("ch5_fe_table51", **overrides)
 
 
 @pytest.fixture(scope="session")
@@ -108,6 +113,23 @@ def rolling_sliding_results(tmp_path_factory) -> Results:
         "table51_quick_half_steps": table51(**halved)}}))
     return _checked_run(folder, ["table51", "table51_quick", "table51_quick_half_steps", "ch5_fe_table51_rigid"],
                         "quick", extra, bitwise=False)
+
+
+def rough_ball(**overrides) -> dict:
+    """ch5_rough_artificial with dotted-key overrides."""
+    return shipped("ch5_rough_artificial", **overrides)
+
+
+@pytest.fixture(scope="session")
+def rough_rolling_sliding_results(tmp_path_factory) -> Results:
+    """The rough ball's wear loop at the quick profile (6 grid spacings per asperity pitch),
+    with the increment bounds as they are and halved (MUMPS: no test here compares runs to
+    the last bit)."""
+    folder = tmp_path_factory.mktemp("rough_rolling_sliding")
+    extra = folder / "extra.yaml"
+    halved = {"solver.stability_factor": 0.25, "solver.wear_step_fraction": 0.02, "solver.increment_fraction": 0.02}
+    extra.write_text(yaml.safe_dump({"scenarios": {"rough_half_steps": rough_ball(**halved)}}))
+    return _checked_run(folder, ["ch5_rough_artificial", "rough_half_steps"], "quick", extra, bitwise=False)
 
 
 @pytest.fixture(scope="session")

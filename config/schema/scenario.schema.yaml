@@ -161,6 +161,8 @@ properties:
       zone_depth: {$ref: "#/$defs/quantity"}
       grading: {type: number, exclusiveMinimum: 0}
       elements_per_contact: {type: number, exclusiveMinimum: 0}
+      # Rough rolling-sliding wear loop: grid spacings per asperity pitch (a whole number).
+      elements_per_pitch: {type: integer, minimum: 2}
       # Wear loop: the fine zone (and compliance zone) of a block, in current contact radii.
       wear_zone_factor: {type: number, exclusiveMinimum: 1}
       # Rolling-sliding wear loop: the gridded fine zone, in Hertz semi-axes along x and in

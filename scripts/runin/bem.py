@@ -27,6 +27,8 @@ import math
 import numpy as np
 import pandas as pd
 
+from .rolling_sliding import block_edges
+
 
 def run(force: float, radius_x: float, radius_y: float, E_star: float, semi_axes: tuple[float, float],
         wear_rate: float, slip: float, revolutions: int, approach: float, cap: float,
@@ -82,3 +84,54 @@ def _half_length(coords: np.ndarray, p: np.ndarray) -> float:
     if loaded.size == 0:
         return 0.0
     return float(0.5 * (loaded.max() - loaded.min()) + 0.5 * (coords[1] - coords[0]))
+
+
+def rough_run(case: dict, derived: dict, domain_factor: float = 4.0):
+    """The rough ball's wear loop (runin.rough_rolling_sliding) on Tamaas: the same lattice,
+    phases, wear law and increment bounds on a periodic half-space grid of the FE grid's
+    spacing, `domain_factor` Hertz semi-axes either side of the centre in whole pitches (the
+    lattice stays periodic across the domain's edges). A periodic half-space has no absolute
+    approach, so interference_um is left out. Returns the history, the asperity rows and the
+    phase-0 pressure maps (x_mm, y_mm >= 0, p_MPa) at the block ends."""
+    import tamaas as tm
+
+    from . import rough_rolling_sliding as rough
+
+    tm.set_log_level(tm.LogLevel.error)
+    h, pitch = case["mesh"]["contact_size"], case["roughness"]["pitch"]
+    m = int(round(pitch / h))
+    n_x, n_y = (2 * m * int(math.ceil(domain_factor * a / pitch))
+                for a in (derived["hertz_semi_axis_x"], derived["hertz_semi_axis_y"]))
+    model = tm.ModelFactory.createModel(tm.model_type.basic_2d, [n_x * h, n_y * h], [n_x, n_y])
+    model.E, model.nu = derived["contact_modulus"], 0.0  # E* = E / (1 - nu^2) with nu = 0
+    ix, row = np.meshgrid(np.arange(n_x) - n_x // 2, np.arange(n_y), indexing="ij")
+    nodes = rough.Nodes(ix.ravel(), row.ravel(), h * (row.ravel() - n_y // 2).astype(float),
+                        np.full(ix.size, h * h), h, mirrored=False)
+    load = case["load"]["normal_force"]
+
+    def solve(gap: np.ndarray, active) -> "rough.Phase":
+        solver = tm.PolonskyKeerRey(model, -gap.reshape(n_x, n_y), 1e-12)
+        solver.solve(load / (n_x * n_y * h * h))
+        p = np.asarray(model.traction, dtype=float).ravel().copy()
+        return rough.Phase(p, p * h * h, p > 0.0, math.nan)
+
+    loop = rough.loop_of(case, derived, nodes)
+    worn = np.zeros((m, n_y))
+    state = {"step": 0, "sliding_distance_mm": 0.0, "approach_mm": derived["hertz_approach"]}
+    edges = block_edges(case)
+    period = 2.0 * math.pi * case["geometry"]["radius"] / case["motion"]["velocity_1"] \
+        if case["motion"].get("velocity_1") else None
+    histories, asperities, maps = [], [], []
+    upper = nodes.y >= 0.0
+    for k in range(1, len(edges)):
+        rows, table, worn, p_start, p_end = rough.run(loop, solve, worn, edges[k - 1], edges[k], state,
+                                                      rough.control_of(case), period)
+        state["step"] = int(rows["step"].iloc[-1])
+        state["sliding_distance_mm"] = 1e3 * float(rows["sliding_distance_m"].iloc[-1])
+        histories.append(rows if k == 1 else rows.iloc[1:])
+        asperities.append(table if k == 1 else table[table["step"] > table["step"].min()])
+        for n, p in ((edges[k - 1], p_start), (edges[k], p_end)) if k == 1 else ((edges[k], p_end),):
+            maps.append(pd.DataFrame({"revolutions": n, "x_mm": nodes.x[upper], "y_mm": nodes.y[upper],
+                                      "p_MPa": p[upper]}))
+    return (pd.concat(histories, ignore_index=True), pd.concat(asperities, ignore_index=True),
+            pd.concat(maps, ignore_index=True))

@@ -55,10 +55,10 @@ class BlockMeshSpec:
     h_far: float
     zone_depth: float
     grading: float = 0.25
-    # Quarter blocks only: the top of the fine zone, [0, zone_x[1]] x [0, zone_y], meshed as a
-    # regular grid of spacing h_contact (right triangles, all diagonals one way, so that every
-    # interior node has the same boundary weight): the streamlines y = const of a wear loop
-    # then run along grid lines.
+    # The top of the fine zone, zone_x x [0, zone_y], meshed as a regular grid of spacing
+    # h_contact (right triangles, all diagonals one way, so that every interior node has the
+    # same boundary weight): the streamlines y = const of a wear loop then run along grid
+    # lines. The zone starts at x = 0 in a quarter block and is centred on x = 0 in a half one.
     structured_top: bool = False
 
 
@@ -205,10 +205,11 @@ def _grid_zone(spec: BlockMeshSpec, volume: int) -> list[tuple[int, int]]:
     """Cut the fine zone's box out of the block (both kept, sharing their faces)."""
     import gmsh
 
-    if spec.x_min != 0.0 or spec.zone_x[0] != 0.0:
-        raise ValueError("a structured top needs a quarter block with its zone at x = 0")
+    x_lo, x_hi = spec.zone_x
+    if x_lo != (0.0 if spec.x_min == 0.0 else -x_hi) or not spec.x_min <= x_lo < x_hi <= spec.x_max:
+        raise ValueError("a structured top needs its zone at x = 0 (quarter block) or centred on it (half block)")
     occ = gmsh.model.occ
-    zone = occ.addBox(0.0, 0.0, -spec.zone_depth, spec.zone_x[1], spec.zone_y, spec.zone_depth)
+    zone = occ.addBox(x_lo, 0.0, -spec.zone_depth, x_hi - x_lo, spec.zone_y, spec.zone_depth)
     pieces, _ = occ.fragment([(3, volume)], [(3, zone)])
     return [piece for piece in pieces if piece[0] == 3]
 
@@ -217,10 +218,11 @@ def _grid_top(spec: BlockMeshSpec, tol: float) -> None:
     """Transfinite grid of spacing about h_contact on the zone's top face (z = 0)."""
     import gmsh
 
-    x_zone = spec.zone_x[1]
+    x_lo, x_hi = spec.zone_x
     for _, face in gmsh.model.getEntities(2):
         x0, y0, z0, x1, y1, z1 = gmsh.model.getBoundingBox(2, face)
-        if abs(z0) < tol and abs(z1) < tol and abs(x1 - x_zone) < tol and abs(y1 - spec.zone_y) < tol:
+        if (abs(z0) < tol and abs(z1) < tol and abs(x0 - x_lo) < tol and abs(x1 - x_hi) < tol
+                and abs(y1 - spec.zone_y) < tol):
             for _, curve in gmsh.model.getBoundary([(2, face)], oriented=False):
                 cx0, cy0, _, cx1, cy1, _ = gmsh.model.getBoundingBox(1, curve)
                 length = max(cx1 - cx0, cy1 - cy0)

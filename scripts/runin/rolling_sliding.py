@@ -261,27 +261,33 @@ def solve_block(case: dict, derived: dict, k: int, previous: Path | None, out: P
         comp, grid, gap_shape, worn_rows, load, motion_of(case, derived), state["revolutions"], edges[k], state,
         (solver["stability_factor"], solver["wear_step_fraction"],
          max(1, math.floor(solver["increment_fraction"] * case["motion"]["revolutions"]))), derived["hertz_approach"])
+    pd.DataFrame({"y_mm": grid.y, "w_mm": worn_end}).to_csv(out / "worn.csv", index=False)
+    last = write_block(out, k, rows, stats, comp, (p_start, p_end), {
+        "revolutions": edges[k], "compliance_max_pressure_MPa": float(rows["max_pressure_MPa"].iloc[0]),
+        "compliance_approach_um": float(rows["interference_um"].iloc[0]), "grid_rows": len(grid.rows)})
+    last["semi_axis_y_mm"] = float(rows["contact_semi_axis_y_mm"].iloc[-1])
+    (out / "state.json").write_text(json.dumps(last, indent=1))
+    return {"freefem": freefem, "meshing": meshing, "wear_update": time.perf_counter() - t_job - meshing - freefem,
+            "solves": 1}
+
+
+def write_block(out: Path, k: int, rows: pd.DataFrame, stats, comp: Compliance, pressures: tuple, state: dict) -> dict:
+    """A wear block's files: rows.csv (the history rows with the block and its mesh),
+    pressure_start.csv and pressure_end.csv (the pressure per compliance DOF); returns its
+    state (for state.json): `state` with the step, the sliding distance [mm], FreeFEM's start
+    solve (fe/steps.tsv), the DOFs and the increments."""
     rows.insert(1, "block", k)
     rows["mesh_min_quality"] = stats.min_quality
     rows["mesh_tetrahedra"] = stats.triangles
     rows.to_csv(out / "rows.csv", index=False)
-    pd.DataFrame({"y_mm": grid.y, "w_mm": worn_end}).to_csv(out / "worn.csv", index=False)
-    for name, p in (("pressure_start", p_start), ("pressure_end", p_end)):
+    for name, p in zip(("pressure_start", "pressure_end"), pressures):
         pd.DataFrame({"x_mm": comp.x, "y_mm": comp.lateral, "p_MPa": p}).to_csv(out / f"{name}.csv", index=False)
-    last = rows.iloc[-1]
-    fe_steps = pd.read_csv(fe / "steps.tsv", sep="\t")
-    (out / "state.json").write_text(json.dumps({
-        "revolutions": edges[k], "step": int(last["step"]), "sliding_distance_mm": 1e3 * float(last["sliding_distance_m"]),
-        "semi_axis_y_mm": float(last["contact_semi_axis_y_mm"]),
-        "fe_max_pressure_MPa": float(fe_steps["max_pressure_MPa"].iloc[0]),
-        "fe_max_von_mises_MPa": float(fe_steps["max_von_mises_MPa"].iloc[0]),
-        "fe_approach_um": 1e3 * float(fe_steps["delta_mm"].iloc[0]),
-        "compliance_max_pressure_MPa": float(rows["max_pressure_MPa"].iloc[0]),
-        "compliance_approach_um": float(rows["interference_um"].iloc[0]),
-        "dofs": read_info(fe)["ndof"], "compliance_dofs": int(comp.x.size), "grid_rows": len(grid.rows),
-        "increments": int(len(rows) - 1)}, indent=1))
-    return {"freefem": freefem, "meshing": meshing, "wear_update": time.perf_counter() - t_job - meshing - freefem,
-            "solves": 1}
+    last, fe_steps = rows.iloc[-1], pd.read_csv(out / "fe" / "steps.tsv", sep="\t")
+    return {**state, "step": int(last["step"]), "sliding_distance_mm": 1e3 * float(last["sliding_distance_m"]),
+            "fe_max_pressure_MPa": float(fe_steps["max_pressure_MPa"].iloc[0]),
+            "fe_max_von_mises_MPa": float(fe_steps["max_von_mises_MPa"].iloc[0]),
+            "fe_approach_um": 1e3 * float(fe_steps["delta_mm"].iloc[0]),
+            "dofs": read_info(out / "fe")["ndof"], "compliance_dofs": int(comp.x.size), "increments": int(len(rows) - 1)}
 
 
 def collect(case: dict, derived: dict, blocks: list[Path], bem_history: pd.DataFrame) -> dict:

@@ -116,23 +116,28 @@ def asperity_rows(shape: tuple[int, int], spacing: float, radius: float, height:
     """Artificial asperities on a flat base: caps of radius `radius` and height `height`
     [mm] whose summits lie on a square lattice of `pitch` [mm] ('spherical'), or parallel
     ridges across x ('cylindrical'); the first summit at the grid origin."""
+    x = spacing * np.arange(int(shape[0]))[:, None]
+    y = spacing * np.arange(int(shape[1]))[None, :]
+    return Surface(asperity_heights(x, y, radius, height, pitch, kind), spacing, spacing)
+
+
+def asperity_heights(x, y, radius: float, height: float, pitch: float, kind: str = "spherical") -> np.ndarray:
+    """Heights [mm] above the flat base at (x, y) [mm] of asperity_rows' caps (summits at
+    x, y = multiples of the pitch; height at a summit, 0 between caps)."""
     if not 0.0 < height <= radius:
         raise RoughnessError(f"an asperity cap needs 0 < height <= radius, not height {height!r}, radius {radius!r}")
     if pitch < 2.0 * np.sqrt(height * (2.0 * radius - height)) - 1e-12:
         raise RoughnessError(f"the pitch {pitch!r} mm is smaller than the asperity base width")
-    nx, ny = int(shape[0]), int(shape[1])
-    x = spacing * np.arange(nx)[:, None]
-    y = spacing * np.arange(ny)[None, :]
+    x, y = np.broadcast_arrays(np.asarray(x, dtype=float), np.asarray(y, dtype=float))
     dx = (x + 0.5 * pitch) % pitch - 0.5 * pitch
     if kind == "cylindrical":
-        r2 = np.broadcast_to(dx**2, (nx, ny))
+        r2 = dx**2
     elif kind == "spherical":
         dy = (y + 0.5 * pitch) % pitch - 0.5 * pitch
         r2 = dx**2 + dy**2
     else:
         raise RoughnessError(f"asperity kind must be 'spherical' or 'cylindrical', not {kind!r}")
-    cap = np.sqrt(np.maximum(radius**2 - r2, 0.0)) - (radius - height)
-    return Surface(np.maximum(cap, 0.0), spacing, spacing)
+    return np.maximum(np.sqrt(np.maximum(radius**2 - r2, 0.0)) - (radius - height), 0.0)
 
 
 def line_profile(spec: dict, x_start: float, length: float, spacing: float,

@@ -59,11 +59,11 @@ PROFILES = {
     "full": {"elements_per_contact": 12, "load_steps": 10, "unload_steps": 3, "wear_step_fraction": 0.01,
              "height_classes": 2400, "ehl_nodes": 351, "asperity_wear_fraction": 0.001,
              "wear_blocks": 10, "rolling_step_fraction": 0.25, "rolling_sliding_blocks": 4,
-             "rolling_sliding_increment_fraction": 0.01},
+             "rolling_sliding_increment_fraction": 0.01, "elements_per_pitch": 12},
     "quick": {"elements_per_contact": 6, "load_steps": 5, "unload_steps": 2, "wear_step_fraction": 0.04,
               "height_classes": 600, "ehl_nodes": 141, "asperity_wear_fraction": 0.004,
               "wear_blocks": 8, "rolling_step_fraction": 0.5, "rolling_sliding_blocks": 2,
-              "rolling_sliding_increment_fraction": 0.04},
+              "rolling_sliding_increment_fraction": 0.04, "elements_per_pitch": 6},
 }
 
 
@@ -448,6 +448,18 @@ def _smooth_elastic_only(name: str, case: dict, loop: str) -> None:
                             f"the {loop} of a plastic body is not implemented in this version")
 
 
+def _spherical_asperities_only(name: str, case: dict) -> None:
+    """The rough rolling-sliding loop (runin.rough_rolling_sliding): an elastic ball with
+    spherical artificial asperities."""
+    spec = case["roughness"]
+    if spec.get("kind") != "artificial" or spec.get("shape", "spherical") != "spherical":
+        raise ScenarioError(name, "roughness", spec, "not implemented in this version: the rough rolling-sliding "
+                            "wear loop runs artificial spherical asperities ({kind: artificial, radius, height, pitch})")
+    if case["material"].get("yield_stress") is not None:
+        raise ScenarioError(name, "material.yield_stress", case["material"]["yield_stress"],
+                            "the rolling-sliding wear loop of a plastic body is not implemented in this version")
+
+
 def _sliding_defaults(name: str, case: dict, profile: str) -> dict:
     """Defaults of a sliding_wear scenario (an elastic axisymmetric pin on a flat): those of its
     static contact, plus the blocks and the increment control of the wear loop."""
@@ -580,14 +592,20 @@ def _rolling_sliding_defaults(name: str, case: dict, profile: str) -> dict:
     body, on a cylinder, in 3D with the equivalent modulus): the Hertz contact of the gap's
     principal radii, a quarter block about 30 lateral semi-axes wide with a gridded fine zone
     (elements per contact along the short semi-axis a_x), the blocks and the increment
-    control of the wear loop (runin.rolling_sliding)."""
+    control of the wear loop (runin.rolling_sliding). With artificial asperities
+    (runin.rough_rolling_sliding): a half block 30 Hertz semi-axes wide, its zone's grid
+    elements_per_pitch spacings per asperity pitch."""
     geometry = case["geometry"]
     kinds = {"ball_on_cylinder", "ellipsoid_on_cylinder"}
     if geometry["kind"] not in kinds:
         raise ScenarioError(name, "geometry.kind", geometry["kind"], f"rolling_sliding_wear models one of {sorted(kinds)}")
     if case.get("dimension") != "3d":
         raise ScenarioError(name, "dimension", case.get("dimension"), "rolling_sliding_wear runs in 3d")
-    _smooth_elastic_only(name, case, "rolling-sliding wear loop")
+    rough = case.get("roughness", "none") != "none"
+    if rough:
+        _spherical_asperities_only(name, case)
+    else:
+        _smooth_elastic_only(name, case, "rolling-sliding wear loop")
     R = _required(name, case, "geometry.radius", "'4 mm'")
     R_c = _required(name, case, "geometry.counter_radius", "'4 mm'")
     if geometry["kind"] == "ellipsoid_on_cylinder":
@@ -600,12 +618,20 @@ def _rolling_sliding_defaults(name: str, case: dict, profile: str) -> dict:
     hz = analytic.hertz_elliptic(F, *analytic.crossed_radii(R, R_c, geometry.get("radius_y")), E_star)
     res = PROFILES[profile]
     mesh = case.setdefault("mesh", {})
-    n = mesh.setdefault("elements_per_contact", res["elements_per_contact"])
-    mesh.setdefault("contact_size", hz.semi_axis_x / n)
-    mesh.setdefault("zone_factor_x", 1.3)
-    mesh.setdefault("zone_factor_y", 1.3)
-    mesh.setdefault("grading", 0.15)
-    span = 30.0 * mesh["zone_factor_y"] * max(hz.semi_axis_x, hz.semi_axis_y)
+    if rough:  # asperity level: the grid divides the pitch; a thin fine layer under the zone
+        n = mesh.setdefault("elements_per_pitch", res["elements_per_pitch"])
+        mesh.setdefault("contact_size", case["roughness"]["pitch"] / n)
+        mesh.setdefault("zone_depth", 4.0 * mesh["contact_size"])
+        mesh.setdefault("grading", 0.3)
+        factor = 2.5  # the asperities' approach spreads the contact beyond Hertz' ellipse
+    else:
+        n = mesh.setdefault("elements_per_contact", res["elements_per_contact"])
+        mesh.setdefault("contact_size", hz.semi_axis_x / n)
+        mesh.setdefault("grading", 0.15)
+        factor = 1.3
+    mesh.setdefault("zone_factor_x", factor)
+    mesh.setdefault("zone_factor_y", factor)
+    span = 30.0 * (1.0 if rough else mesh["zone_factor_y"]) * max(hz.semi_axis_x, hz.semi_axis_y)
     geometry.setdefault("width", span)
     geometry.setdefault("depth", span)
     mesh.setdefault("far_size", geometry["width"] / 8.0)

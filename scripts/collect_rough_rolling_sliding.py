@@ -1,0 +1,30 @@
+"""Snakemake job: history, asperities, pressure, profiles, fields and summary of a rough
+rolling-sliding wear scenario from its blocks and the Tamaas cross-check."""
+import json
+import shutil
+from pathlib import Path
+
+import pandas as pd
+
+from runin import provenance, rough_rolling_sliding, summary
+from runin import scenario as scn
+
+name, case, derived = scn.load_resolved(snakemake.input.resolved)
+blocks = [Path(p).parent for p in snakemake.input.blocks]
+bem_history, bem_asperities = pd.read_csv(snakemake.input.bem), pd.read_csv(snakemake.input.bem_asperities)
+tables = rough_rolling_sliding.collect(blocks, bem_history)
+for key in ("history", "asperities", "pressure", "profiles"):
+    tables[key].to_csv(snakemake.output[key], index=False)
+states = [json.loads((b / "state.json").read_text()) for b in blocks]
+fields = Path(snakemake.output.fields)
+fields.mkdir(parents=True, exist_ok=True)
+for k, block in enumerate(blocks, start=1):  # the worn ball at each block start, phase 0
+    start = 0 if k == 1 else states[k - 2]["revolutions"]
+    shutil.copyfile(block / "fe" / "field_0001.vtu", fields / f"block_{k:02d}_rev_{start:06d}.vtu")
+timings = [Path(snakemake.input.resolved).parent / "work" / "timing_resolve.json", Path(snakemake.input.bem_timing)]
+timings += [b / "timing.json" for b in blocks]
+metrics = summary.rough_rolling_sliding_metrics(case, tables["history"], tables["asperities"], states, bem_history,
+                                                bem_asperities)
+document = {"scenario": name, "model": case["model"], "metrics": metrics, "reference": case.get("reference", {}),
+            "runtime_s": summary.wear_runtime(timings, provenance.process_age(), len(tables["history"]) - 1)}
+Path(snakemake.output.summary).write_text(json.dumps(document, indent=1))

@@ -1,0 +1,17 @@
+"""Snakemake job: plots of a rough rolling-sliding wear scenario."""
+import json
+
+import pandas as pd
+
+from runin import plots
+from runin import scenario as scn
+
+summary = json.loads(open(snakemake.input.summary).read())
+title = f"{summary['scenario']}: rolling-sliding wear of a rough ball"
+plots.rough_rolling_sliding(snakemake.output.wear, pd.read_csv(snakemake.input.history), summary, title)
+plots.asperity_histories(snakemake.output.asperities, pd.read_csv(snakemake.input.asperities),
+                         pd.read_csv(snakemake.input.bem_asperities), summary, title)
+plots.pressure_maps(snakemake.output.maps, pd.read_csv(snakemake.input.pressure), title)
+_, case, _ = scn.load_resolved(snakemake.input.resolved)
+plots.worn_asperities(snakemake.output.profiles, pd.read_csv(snakemake.input.profiles), case["roughness"]["pitch"],
+                      title)

@@ -1,0 +1,418 @@
+"""Rolling-sliding wear of a rough ball on asperity level (thesis section 5.3, Fig. 5.17-5.21).
+
+The ball of runin.rolling_sliding carries spherical asperities on a square lattice of pitch
+lambda (roughness.asperity_heights), one row on its equator y = 0. The asperities rotate
+through the contact: at rolling distance s the lattice has moved by s, so the contact is
+the same after every pitch, and the phase sigma = s mod lambda sets it. On the contact grid
+of spacing h = lambda / m the phases are sigma_j = j h, j = 0..m-1, and a point of the ball
+at body coordinate xi (along the circumference) lies at x = xi + sigma.
+
+Wear (thesis eq. 5.3-5.4 on asperity level): each revolution, the ball's point (xi, y)
+passes through the contact once and wears by k_D slip times the integral of its pressure
+over its path,
+
+    dh(xi, y) / dn = k_D slip h sum_j sum_k p_j(xi + sigma_j + k lambda, y),
+
+(thesis eq. 5.4 with the path sampled at the grid spacing; p_j the pressure at phase j).
+It depends on xi mod lambda only: every asperity of a row wears alike, and the worn ball
+is again periodic along its circumference. Its state is one cell, the wear w(a, r) at
+body-grid column a = 0..m-1 and contact grid row r. (The thesis too takes the asperities
+of one row as alike: its asperities 1-3.)
+
+Contact: the asperities and the wear enter the gap, g = x^2 / (2 R_x) + y^2 / (2 R_y)
+- z(xi, y) + w(xi, y), on the flat body of the FE compliance (first order in the
+asperities' slopes, as in the boundary-element cross-check): the FE block is that of
+runin.rolling_sliding, a half block (mirrored at y = 0) since the phases break the
+symmetry in x. The same loop runs on Tamaas' half-space (runin.bem.rough_run).
+
+Increments of whole revolutions: dn = min(c / rho, cap delta_0 / dh_max, f N), with rho =
+k_D slip L pi E* / (2 h) the growth rate of the grid's shortest wavelength (L the longest
+path in contact of a body point per revolution; pi E* / (2 h) the half-space pressure per
+unit normal displacement at wavelength 2 h), delta_0 the smooth ball's Hertz approach, and f
+a fraction of the run. Units: mm, N, MPa; k_D in mm^2/N.
+"""
+from __future__ import annotations
+
+import json
+import math
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+import pandas as pd
+
+from .freefem import run as run_freefem
+from .meshing import BlockMeshSpec, build_block_mesh
+from .rolling_sliding import block_edges, radii, write_block
+from .roughness import asperity_heights
+from .wear import Compliance, chained_rows, contact_solve, nodal_pressure
+
+#: The thesis' asperity numbers (Fig. 5.18-5.21): lattice site (i along x, j along y).
+THESIS_NUMBERS = {(0, 0): 1, (-1, 0): 2, (1, 0): 3, (0, 1): 4, (0, -1): 5}
+
+
+@dataclass(frozen=True)
+class Lattice:
+    """Spherical asperities: radius, height and pitch [mm]."""
+
+    radius: float
+    height: float
+    pitch: float
+
+    def heights(self, xi: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """Ball surface [mm] relative to the summits (0 at a summit, -height between caps)."""
+        return asperity_heights(xi, y, self.radius, self.height, self.pitch) - self.height
+
+    def site(self, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Lattice site (i, j) of the asperity cell holding each point."""
+        return np.rint(x / self.pitch).astype(int), np.rint(y / self.pitch).astype(int)
+
+
+@dataclass(frozen=True)
+class Nodes:
+    """Contact grid nodes: integer x index (x = ix h), row index and lateral position y [mm],
+    boundary weight [mm^2] (whole body); `mirrored`: the grid holds y >= 0 of a body
+    symmetric about y = 0 (its off-axis nodes stand for two)."""
+
+    ix: np.ndarray
+    row: np.ndarray
+    y: np.ndarray
+    weight: np.ndarray
+    spacing: float
+    mirrored: bool
+
+    @property
+    def x(self) -> np.ndarray:
+        return self.ix * self.spacing
+
+    @property
+    def rows(self) -> np.ndarray:
+        """Lateral position of each row [mm]."""
+        y = np.zeros(self.row.max() + 1)
+        y[self.row] = self.y
+        return y
+
+
+@dataclass(frozen=True)
+class Phase:
+    """One contact solve: pressure [MPa] and force [N] per node, active nodes, approach [mm]."""
+
+    pressure: np.ndarray
+    force: np.ndarray
+    active: np.ndarray
+    approach: float
+
+
+#: A contact solver: (gap at zero approach [mm] per node, the previous active set or None) -> Phase.
+Solver = Callable[[np.ndarray, np.ndarray | None], Phase]
+
+
+@dataclass
+class Loop:
+    """The wear loop's fixed data: nodes, lattice, per-phase body columns and macro gap,
+    normal force [N], k_D [mm^2/N], slip, contact modulus E* [MPa]."""
+
+    nodes: Nodes
+    lattice: Lattice
+    macro: np.ndarray
+    load: float
+    wear_rate: float
+    slip: float
+    E_star: float
+
+    def __post_init__(self):
+        self.m = int(round(self.lattice.pitch / self.nodes.spacing))
+        if abs(self.m * self.nodes.spacing - self.lattice.pitch) > 1e-9 * self.lattice.pitch:
+            raise ValueError(f"the grid spacing {self.nodes.spacing} mm does not divide the pitch {self.lattice.pitch} mm")
+        self.n_rows = int(self.nodes.row.max() + 1)
+        self.columns = [(self.nodes.ix - j) % self.m for j in range(self.m)]  # body column a of each node at phase j
+        rows_y = self.nodes.rows
+        self.cell_xi = self.nodes.spacing * ((np.arange(self.m) + self.m // 2) % self.m - self.m // 2)
+        self.cell_heights = self.lattice.heights(self.cell_xi[:, None], rows_y[None, :])  # (m, rows)
+        self.edge = ((np.abs(self.nodes.ix) == np.abs(self.nodes.ix).max()) | (self.nodes.row == self.n_rows - 1)
+                     | ((not self.nodes.mirrored) & (self.nodes.row == 0)))
+
+    def gap(self, j: int, worn: np.ndarray) -> np.ndarray:
+        """Gap at zero approach [mm] per node at phase j, the ball worn by `worn` (m x rows)."""
+        a, r = self.columns[j], self.nodes.row
+        return self.macro - self.cell_heights[a, r] + worn[a, r]
+
+    def _check(self, j: int, phase: Phase) -> None:
+        """Refuse a contact at the edge of the grid, or on the base between the caps."""
+        if phase.active[self.edge].any():
+            raise RuntimeError("the contact reached the edge of the contact grid: widen it "
+                               "(mesh.zone_factor_x, mesh.zone_factor_y)")
+        on_base = self.cell_heights[self.columns[j], self.nodes.row] <= -self.lattice.height + 1e-12
+        if (phase.active & on_base).any():
+            raise RuntimeError("the contact reached the base between the asperities: the model needs "
+                               "roughness.height above the asperities' approach plus their wear")
+
+    def sweep(self, solve: Solver, worn: np.ndarray, active: list) -> tuple[list[Phase], np.ndarray, np.ndarray]:
+        """All m phases of one revolution: the solves, the wear per revolution [mm] and the
+        path length in contact per revolution [mm] of each body cell point (m x rows)."""
+        phases, per_rev, path = [], np.zeros((self.m, self.n_rows)), np.zeros((self.m, self.n_rows))
+        flat = self.m * self.n_rows
+        for j in range(self.m):
+            phase = solve(self.gap(j, worn), active[j])
+            active[j] = phase.active
+            self._check(j, phase)
+            cell = self.columns[j] * self.n_rows + self.nodes.row
+            per_rev += np.bincount(cell, weights=phase.pressure, minlength=flat).reshape(self.m, self.n_rows)
+            path += np.bincount(cell, weights=phase.active.astype(float), minlength=flat).reshape(self.m, self.n_rows)
+            phases.append(phase)
+        h = self.nodes.spacing
+        return phases, self.wear_rate * self.slip * h * per_rev, h * path
+
+
+def asperity_table(loop: Loop, phase: Phase, worn: np.ndarray) -> pd.DataFrame:
+    """Per asperity in contact at phase 0 (asperity 1 centred): its number, lattice site and
+    centre [mm], normal force [N], real contact area [mm^2], mean and largest pressure [MPa],
+    and the wear depth of its row [um] (the largest in its cell). In a mirrored grid an
+    off-axis asperity stands for itself and its mirror image (j < 0), both listed."""
+    nodes, lattice = loop.nodes, loop.lattice
+    i, j = lattice.site(nodes.x, nodes.y)
+    loaded = phase.active & (phase.pressure > 0.0)
+    cell_rows = lattice.site(np.zeros(loop.n_rows), nodes.rows)[1]
+    records = []
+    for site in sorted(set(zip(i[loaded].tolist(), j[loaded].tolist()))):
+        inside = (i == site[0]) & (j == site[1])
+        share = 2.0 if nodes.mirrored and site[1] != 0 else 1.0
+        force = float(phase.force[inside].sum()) / share
+        area = float(nodes.weight[inside & loaded].sum()) / share
+        wear = float(worn[:, cell_rows == site[1]].max())
+        mirrors = [site, (site[0], -site[1])] if share == 2.0 else [site]
+        for ii, jj in mirrors:
+            records.append({"site_i": ii, "site_j": jj, "x_mm": ii * lattice.pitch, "y_mm": jj * lattice.pitch,
+                            "normal_force_N": force, "contact_area_mm2": area,
+                            "mean_pressure_MPa": force / area if area > 0 else 0.0,
+                            "max_pressure_MPa": float(phase.pressure[inside].max()), "wear_depth_um": 1e3 * wear})
+    table = pd.DataFrame(records)
+    return table.assign(asperity=[asperity_number(s) for s in zip(table["site_i"], table["site_j"])])
+
+
+def asperity_number(site: tuple[int, int]) -> int:
+    """The thesis' numbers 1-5 (Fig. 5.18); others 100 + 10 (i + 5) + (j + 5), readable back."""
+    return THESIS_NUMBERS.get(tuple(site), 100 + 10 * (site[0] + 5) + (site[1] + 5))
+
+
+def surface_roughness(loop: Loop, worn: np.ndarray, track: np.ndarray) -> tuple[float, float]:
+    """Ra and Rq [mm] of the worn ball over one pitch of the track's rows (`track`, bool per row)."""
+    z = (loop.cell_heights - worn)[:, track]
+    deviation = z - z.mean()
+    return float(np.abs(deviation).mean()), float(np.sqrt((deviation**2).mean()))
+
+
+def run(loop: Loop, solve: Solver, worn: np.ndarray, n_start: int, n_end: int, state: dict,
+        control: tuple[float, float, int], period: float | None, saved: set[int] = frozenset()):
+    """Wear increments from revolution n_start to n_end (stopping at every revolution of
+    `saved`). `state` carries step, sliding distance [mm], the fresh approach [mm] and the
+    track rows (set at the first call); the wear cap is `cap` times the approach, the
+    fresh smooth ball's (Hertz), the same for the FE and the Tamaas loops. Returns the history rows (the first at n_start), the
+    asperity rows, the worn cell at n_end, and the phase-0 pressure at n_start and n_end."""
+    stability, cap, longest = control
+    active = [None] * loop.m
+    n, step, s = n_start, state["step"], state["sliding_distance_mm"]
+    rows, asperities, start_pressure = [], [], None
+    while True:
+        phases, per_rev, path = loop.sweep(solve, worn, active)
+        first = phases[0]
+        if "track" not in state:
+            state["track"] = [bool(t) for t in np.isin(np.arange(loop.n_rows),
+                                                        np.unique(np.concatenate([loop.nodes.row[p.active] for p in phases])))]
+        track = np.array(state["track"])
+        table = asperity_table(loop, first, worn)
+        Ra, Rq = surface_roughness(loop, worn, track)
+        loaded = first.active & (first.pressure > 0.0)
+        area = float(loop.nodes.weight[loaded].sum())
+        x_loaded = loop.nodes.x[loaded]
+        a_x = 0.5 * (x_loaded.max() - x_loaded.min()) + 0.5 * loop.nodes.spacing
+        row = {"step": step, "revolutions": n, "sliding_distance_m": s / 1e3, "normal_force_N": loop.load,
+               "wear_depth_um": 1e3 * worn.max(), "wear_rate_um_per_rev": 1e3 * per_rev.max(),
+               "interference_um": 1e3 * (first.approach - loop.gap(0, worn).min()),
+               "max_pressure_MPa": max(float(p.pressure.max()) for p in phases),
+               "max_pressure_phase0_MPa": float(first.pressure.max()),
+               "mean_pressure_MPa": loop.load / area, "contact_area_mm2": area,
+               "contact_semi_axis_x_mm": a_x,
+               "contact_semi_axis_y_mm": float(loop.nodes.y[loaded].max() + 0.5 * loop.nodes.spacing),
+               "asperities_in_contact": int(len(table)), "Ra_um": 1e3 * Ra, "Rq_um": 1e3 * Rq}
+        if period is not None:
+            row["time_s"] = n * period
+        rows.append(row)
+        asperities.append(table.assign(step=step, revolutions=n))
+        if start_pressure is None:
+            start_pressure = first.pressure.copy()
+        if n >= n_end:
+            return pd.DataFrame(rows), pd.concat(asperities, ignore_index=True), worn, start_pressure, first.pressure
+        rho = loop.wear_rate * loop.slip * path.max() * math.pi * loop.E_star / (2.0 * loop.nodes.spacing)
+        dn = min(stability / rho, cap * state["approach_mm"] / per_rev.max(), longest)
+        stop = min([t for t in saved if t > n] + [n_end])
+        dn = int(min(max(1, math.floor(dn)), stop - n))
+        worn = worn + per_rev * dn
+        s += loop.slip * path[:, track].max() * dn  # the longest sliding path of a track point
+        n += dn
+        step += 1
+
+
+# --------------------------------------------------------------------------- the FE loop
+
+def lattice_of(case: dict) -> Lattice:
+    spec = case["roughness"]
+    return Lattice(spec["radius"], spec["height"], spec["pitch"])
+
+
+def fe_nodes(comp: Compliance, spacing: float) -> Nodes:
+    """The compliance DOFs (a regular grid, y >= 0) as contact grid nodes."""
+    ix, row = np.rint(comp.x / spacing).astype(int), np.rint(comp.lateral / spacing).astype(int)
+    off = max(np.abs(comp.x - ix * spacing).max(), np.abs(comp.lateral - row * spacing).max())
+    if off > 1e-6 * spacing:
+        raise RuntimeError("the compliance DOFs do not lie on a regular grid")
+    return Nodes(ix, row, comp.lateral, comp.weight, spacing, mirrored=True)
+
+
+def fe_solver(comp: Compliance, load: float) -> Solver:
+    """Exact contact solves on the FE compliance (wear.contact_solve)."""
+    def solve(gap: np.ndarray, active: np.ndarray | None) -> Phase:
+        contact = contact_solve(comp, gap, load, active)
+        return Phase(nodal_pressure(comp, contact.force), contact.force, contact.active, contact.approach)
+    return solve
+
+
+def loop_of(case: dict, derived: dict, nodes: Nodes) -> Loop:
+    R_x, R_y = radii(case)
+    return Loop(nodes, lattice_of(case), nodes.x**2 / (2.0 * R_x) + nodes.y**2 / (2.0 * R_y),
+                case["load"]["normal_force"], case["wear"]["specific_wear_rate"], derived["slip"],
+                derived["contact_modulus"])
+
+
+def control_of(case: dict) -> tuple[float, float, int]:
+    solver = case["solver"]
+    return (solver["stability_factor"], solver["wear_step_fraction"],
+            max(1, math.floor(solver["increment_fraction"] * case["motion"]["revolutions"])))
+
+
+def block_mesh_spec(case: dict, derived: dict) -> BlockMeshSpec:
+    """Half block (mirrored at y = 0) with a gridded fine zone of zone_factor_x Hertz
+    semi-axes either side of x = 0 and zone_factor_y across, in whole grid spacings, a thin
+    fine layer (mesh.zone_depth) under it."""
+    mesh, geometry = case["mesh"], case["geometry"]
+    h = mesh["contact_size"]
+    zone_x = h * math.ceil(mesh["zone_factor_x"] * derived["hertz_semi_axis_x"] / h - 1e-9)
+    zone_y = h * math.ceil(mesh["zone_factor_y"] * derived["hertz_semi_axis_y"] / h - 1e-9)
+    return BlockMeshSpec(x_min=-geometry["width"], x_max=geometry["width"], y_max=geometry["width"],
+                         depth=geometry["depth"], zone_x=(-zone_x, zone_x), zone_y=zone_y, h_contact=h,
+                         h_far=mesh["far_size"], zone_depth=mesh["zone_depth"], grading=mesh["grading"],
+                         structured_top=True)
+
+
+def write_body_map(loop: Loop, worn: np.ndarray, path: Path) -> None:
+    """The worn ball at phase 0 as FreeFEM's height map (surfaces.idp, body kind 4)."""
+    nodes = loop.nodes
+    ix = np.arange(nodes.ix.min(), nodes.ix.max() + 1)
+    rows = np.arange(loop.n_rows)
+    a = ix % loop.m
+    z = loop.cell_heights[a[:, None], rows[None, :]] - worn[a[:, None], rows[None, :]]  # (x, row)
+    h = nodes.spacing
+    header = f"{ix.size} {rows.size} {float(ix[0] * h)!r} 0.0 {float(h)!r} {float(h)!r}"
+    path.write_text(header + "\n" + "\n".join(repr(float(v)) for v in z.T.ravel()) + "\n")
+
+
+def solve_block(case: dict, derived: dict, k: int, previous: Path | None, out: Path, log: Path) -> dict:
+    """Block k of the rough ball's wear loop from the block directory `previous` (None: the
+    fresh ball) into `out`. FreeFEM solves the worn ball's contact at phase 0 (the fields, and
+    a check of the compliance solve); block 1 also writes the compliance of the flat block,
+    which every block uses (the asperities and the wear live in the gap). Returns the times
+    [s] of meshing, FreeFEM and the wear update."""
+    t_job = time.perf_counter()
+    edges = block_edges(case)
+    first = out.parent / "block_01"
+    fe = out / "fe"
+    fe.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
+    spec = block_mesh_spec(case, derived)
+    stats = build_block_mesh(fe / "mesh.msh", spec)
+    meshing = time.perf_counter() - t0
+    h = case["mesh"]["contact_size"]
+    if previous is None:
+        state = {"revolutions": 0, "step": 0, "sliding_distance_mm": 0.0, "approach_mm": derived["hertz_approach"]}
+    else:
+        state = json.loads((previous / "state.json").read_text())
+    R_x, R_y = radii(case)
+    options = {"mesh": fe / "mesh.msh", "out": fe, "mirror": 1, "E": derived["body_modulus"],
+               "nu": case["material"]["nu"], "cf": 3, "cfR": R_x, "cfRy": R_y, "cfX": 0.0, "body": 4,
+               "bodyProfile": fe / "body.txt", "tol": case["solver"]["tolerance"],
+               "maxit": case["solver"]["max_iterations"], "depthX": 0.0, "depthMax": spec.zone_x[1],
+               "vtk": int(case["output"]["vtk"]), "force": case["load"]["normal_force"],
+               "guess": derived["hertz_approach"], "zone": spec.zone_x[1] * (1 + 1e-9),
+               "zoneY": spec.zone_y * (1 + 1e-9), "compliance": int(previous is None)}
+    if previous is None:  # the fresh ball on the zone's grid, which the compliance's DOFs will be
+        grid = Nodes(*_zone_grid(spec, h), h, mirrored=True)
+        worn = np.zeros((int(round(case["roughness"]["pitch"] / h)), grid.row.max() + 1))
+    else:
+        comp = Compliance(**dict(np.load(first / "fe" / "compliance.npz")))
+        grid, worn = fe_nodes(comp, h), np.load(previous / "worn.npy")
+    write_body_map(loop_of(case, derived, grid), worn, fe / "body.txt")
+    freefem = run_freefem("compliance3d.edp", options, log)
+    if previous is None:
+        comp = Compliance.read(fe / "compliance.txt")
+        np.savez(fe / "compliance.npz", x=comp.x, lateral=comp.lateral, y0=comp.y0, weight=comp.weight,
+                 matrix=comp.matrix)
+        (fe / "compliance.txt").unlink()  # the text form is ten times larger
+    loop = loop_of(case, derived, fe_nodes(comp, h))
+    period = 2.0 * math.pi * case["geometry"]["radius"] / case["motion"]["velocity_1"] \
+        if case["motion"].get("velocity_1") else None
+    rows, asperities, worn_end, p_start, p_end = run(loop, fe_solver(comp, case["load"]["normal_force"]), worn,
+                                                     state["revolutions"], edges[k], state, control_of(case), period)
+    asperities.to_csv(out / "asperities.csv", index=False)
+    np.save(out / "worn.npy", worn_end)
+    _cell_table(loop, worn_end).to_csv(out / "worn.csv", index=False)
+    block = write_block(out, k, rows, stats, comp, (p_start, p_end), {
+        "revolutions": edges[k], "approach_mm": state["approach_mm"], "track": state["track"],
+        "compliance_max_pressure_MPa": float(rows["max_pressure_phase0_MPa"].iloc[0]), "grid_rows": loop.n_rows,
+        "phases": loop.m})
+    (out / "state.json").write_text(json.dumps(block, indent=1))
+    return {"freefem": freefem, "meshing": meshing, "wear_update": time.perf_counter() - t_job - meshing - freefem,
+            "solves": 1}
+
+
+def _zone_grid(spec: BlockMeshSpec, h: float):
+    """ix, row, y and unit weights of the fine zone's grid nodes (before the compliance exists)."""
+    nx, ny = int(round(spec.zone_x[1] / h)), int(round(spec.zone_y / h))
+    ix, row = np.meshgrid(np.arange(-nx, nx + 1), np.arange(ny + 1), indexing="ij")
+    return ix.ravel(), row.ravel(), h * row.ravel().astype(float), np.ones(ix.size)
+
+
+def _cell_table(loop: Loop, worn: np.ndarray) -> pd.DataFrame:
+    """The worn cell in long form: xi_mm (one pitch about a summit), y_mm, z_um (the ball's
+    surface relative to the fresh summits), wear_um."""
+    xi, y = np.meshgrid(loop.cell_xi, loop.nodes.rows, indexing="ij")
+    return pd.DataFrame({"xi_mm": xi.ravel(), "y_mm": y.ravel(),
+                         "z_um": 1e3 * (loop.cell_heights - worn).ravel(), "wear_um": 1e3 * worn.ravel()})
+
+
+def collect(blocks: list[Path], bem_history: pd.DataFrame) -> dict:
+    """history (one row per increment, the fresh ball first, Tamaas' loop beside it at the
+    same revolutions), asperities (per asperity in contact, per increment), pressure (phase
+    0 at the fresh ball and every block end) and profiles (the worn cell at the same states:
+    x_mm along the circumference about a summit, y_mm, z_um, wear_um)."""
+    histories, _ = chained_rows(blocks, "revolutions", "contact_area_mm2")
+    history = pd.concat(histories, ignore_index=True)
+    n = history["revolutions"].to_numpy(float)
+    for column in ("wear_depth_um", "max_pressure_MPa", "mean_pressure_MPa", "Ra_um"):
+        history[f"bem_{column}"] = np.interp(n, bem_history["revolutions"], bem_history[column])
+    asperities, pressures, profiles = [], [], []
+    fresh = pd.read_csv(blocks[0] / "worn.csv")
+    profiles.append(fresh.assign(z_um=fresh["z_um"] + fresh["wear_um"], wear_um=0.0, step=0, block=0, revolutions=0))
+    pressures.append(pd.read_csv(blocks[0] / "pressure_start.csv").assign(step=0, revolutions=0))
+    for k, (block, rows) in enumerate(zip(blocks, histories), start=1):
+        table = pd.read_csv(block / "asperities.csv")
+        asperities.append(table[table["step"].isin(rows["step"])])
+        step, revs = int(rows["step"].iloc[-1]), int(rows["revolutions"].iloc[-1])
+        pressures.append(pd.read_csv(block / "pressure_end.csv").assign(step=step, revolutions=revs))
+        profiles.append(pd.read_csv(block / "worn.csv").assign(step=step, block=k, revolutions=revs))
+    profiles = pd.concat(profiles, ignore_index=True).rename(columns={"xi_mm": "x_mm", "block": "pass"})
+    return {"history": history,
+            "asperities": pd.concat(asperities, ignore_index=True).sort_values(["step", "asperity"], kind="stable"),
+            "pressure": pd.concat(pressures, ignore_index=True)[["step", "revolutions", "x_mm", "y_mm", "p_MPa"]],
+            "profiles": profiles[["step", "pass", "revolutions", "x_mm", "y_mm", "z_um", "wear_um"]]}

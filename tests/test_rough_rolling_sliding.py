@@ -1,0 +1,86 @@
+"""The rough ball's rolling-sliding wear on asperity level (thesis section 5.3): Archard's
+global balance, the Tamaas cross-check, the thesis' asperity trends, increment halving."""
+import json
+
+import numpy as np
+import pandas as pd
+import pytest
+from conftest import rough_ball
+
+from runin import rough_rolling_sliding as rough
+from runin import scenario as scn
+from runin.wear import Compliance
+
+CASE = "ch5_rough_artificial"
+
+
+def fresh_loop(results):
+    """The fresh ball's loop on the compliance of the run's first block."""
+    _, case, derived = scn.load_resolved(results.path(CASE, "resolved.yaml"))
+    block = results.path(CASE, "work/wear/block_01/fe/compliance.npz")
+    comp = Compliance(**dict(np.load(block)))
+    loop = rough.loop_of(case, derived, rough.fe_nodes(comp, case["mesh"]["contact_size"]))
+    return case, derived, comp, loop
+
+
+def test_a_revolution_wears_the_volume_of_archards_law(rough_rolling_sliding_results):
+    """Over one pitch of the circumference the ball loses k_D F slip pitch per revolution
+    (Archard: volume = k_D F times the sliding distance, slip times the rolled length): a
+    check of the phase sweep's bookkeeping against the pipeline's own first wear rate."""
+    case, derived, comp, loop = fresh_loop(rough_rolling_sliding_results)
+    _, per_rev, _ = loop.sweep(rough.fe_solver(comp, loop.load), np.zeros((loop.m, loop.n_rows)), [None] * loop.m)
+    h = loop.nodes.spacing
+    widths = np.where(np.arange(loop.n_rows) == 0, h, 2.0 * h)  # row 0 and its mirror-paired rows
+    volume = float((per_rev * h * widths[None, :]).sum())
+    expected = case["wear"]["specific_wear_rate"] * loop.load * derived["slip"] * case["roughness"]["pitch"]
+    assert volume == pytest.approx(expected, rel=1e-9)
+    history = pd.read_csv(rough_rolling_sliding_results.path(CASE, "history.csv"))
+    assert history["wear_rate_um_per_rev"].iloc[0] == pytest.approx(1e3 * per_rev.max(), rel=1e-9)
+
+
+def test_the_fe_block_solve_matches_the_compliance_solve(rough_rolling_sliding_results):
+    m = rough_rolling_sliding_results.metrics(CASE)
+    assert m["fe_start_max_pressure_change"] < 1e-6  # FreeFEM's height map is the loop's gap
+    assert m["blocks"] == 4 and m["phases_per_revolution"] == 6
+
+
+def test_tamaas_agrees_on_the_wear_and_ra(rough_rolling_sliding_results):
+    m = rough_rolling_sliding_results.metrics(CASE)
+    assert abs(m["bem_wear_depth_difference"]) < 0.03
+    assert abs(m["bem_Ra_difference"]) < 0.03
+    for number in (1, 4):
+        asperity = m[f"asperity_{number}"]
+        assert asperity["wear_depth_um"] == pytest.approx(asperity["bem_wear_depth_um"], rel=0.03)
+
+
+def test_the_asperities_wear_flat_and_share_the_load_as_in_the_thesis(rough_rolling_sliding_results):
+    """Fig. 5.20-5.21: asperities 1-3 (the centre row) wear most; their pressure falls; Ra falls."""
+    m = rough_rolling_sliding_results.metrics(CASE)
+    one, four = m["asperity_1"], m["asperity_4"]
+    assert one["wear_depth_um"] > four["wear_depth_um"] > 0.0
+    assert m["asperity_2"]["wear_depth_um"] == one["wear_depth_um"]  # one row, one wear
+    assert one["mean_pressure_MPa"] < 0.8 * one["initial_mean_pressure_MPa"]
+    assert m["Ra_um"] < 0.95 * m["initial_Ra_um"]
+    assert m["running_in_end"] is not None
+    table = pd.read_csv(rough_rolling_sliding_results.path(CASE, "asperities.csv"))
+    assert {1, 2, 3, 4, 5} <= set(table[table["step"] == 0]["asperity"])
+    profiles = pd.read_csv(rough_rolling_sliding_results.path(CASE, "profiles.csv"))
+    summit = profiles[(profiles["x_mm"] == 0.0) & (profiles["y_mm"] == 0.0)].sort_values("revolutions")
+    assert summit["z_um"].iloc[-1] == pytest.approx(-m["wear_depth_um"], rel=1e-9)
+    state = json.loads(rough_rolling_sliding_results.path(CASE, "work/wear/block_04/state.json").read_text())
+    assert state["revolutions"] == 2500
+
+
+def test_halving_the_increments_changes_the_wear_by_under_1_percent(rough_rolling_sliding_results):
+    coarse = rough_rolling_sliding_results.metrics(CASE)
+    fine = rough_rolling_sliding_results.metrics("rough_half_steps")
+    assert fine["increments"] > 1.7 * coarse["increments"]
+    assert fine["wear_depth_um"] == pytest.approx(coarse["wear_depth_um"], rel=0.01)
+    assert fine["asperity_4"]["wear_depth_um"] == pytest.approx(coarse["asperity_4"]["wear_depth_um"], rel=0.01)
+
+
+def test_a_rough_ball_needs_spherical_asperities():
+    raw = rough_ball(**{"roughness.shape": "cylindrical"})
+    with pytest.raises(scn.ScenarioError, match="roughness.*spherical"):
+        scn.resolve("rough_ridges", raw, "quick")
+
