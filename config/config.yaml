@@ -16,6 +16,7 @@ run:
   - ch5_fe_table51
   - ch5_fe_table51_rigid
   - ch5_fe_table52
+  - ch5_rough_artificial
   - ch5_lubricated_case1
   - ch5_lubricated_case2
 # full: thesis resolution; quick: coarse meshes and few load steps (tests, smoke runs).

@@ -23,7 +23,7 @@ for k, block in enumerate(blocks, start=1):  # the worn ball at each block start
     shutil.copyfile(block / "fe" / "field_0001.vtu", fields / f"block_{k:02d}_rev_{start:06d}.vtu")
 timings = [Path(snakemake.input.resolved).parent / "work" / "timing_resolve.json", Path(snakemake.input.bem_timing)]
 timings += [b / "timing.json" for b in blocks]
-metrics = summary.rough_rolling_sliding_metrics(case, tables["history"], tables["asperities"], states, bem_history,
+metrics = summary.rough_rolling_sliding_metrics(case, derived, tables["history"], tables["asperities"], states, bem_history,
                                                 bem_asperities)
 document = {"scenario": name, "model": case["model"], "metrics": metrics, "reference": case.get("reference", {}),
             "runtime_s": summary.wear_runtime(timings, provenance.process_age(), len(tables["history"]) - 1)}

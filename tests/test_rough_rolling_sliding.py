@@ -1,12 +1,14 @@
 """The rough ball's rolling-sliding wear on asperity level (thesis section 5.3): Archard's
 global balance, the Tamaas cross-check, the thesis' asperity trends, increment halving."""
 import json
+import math
 
 import numpy as np
 import pandas as pd
 import pytest
 from conftest import rough_ball
 
+from runin import bem
 from runin import rough_rolling_sliding as rough
 from runin import scenario as scn
 from runin.wear import Compliance
@@ -84,3 +86,18 @@ def test_a_rough_ball_needs_spherical_asperities():
     with pytest.raises(scn.ScenarioError, match="roughness.*spherical"):
         scn.resolve("rough_ridges", raw, "quick")
 
+
+
+def test_a_fresh_summit_is_hertzian_at_its_own_load():
+    """Asperity 1 of the fresh ball, on Tamaas' grid of 24 points per pitch (5 um): its largest
+    pressure and its contact area against Hertz for the summit's curvatures at the load it
+    carries (the other asperities change its load, not its shape). The area counts whole
+    grid cells, about half a cell too many round its edge."""
+    raw = rough_ball(**{"motion.revolutions": 1, "output.saved_revolutions": [1], "mesh.elements_per_pitch": 24})
+    case, derived = scn.resolve("fine_summits", raw, "full")
+    _, asperities, _ = bem.rough_run(case, derived)
+    summit = asperities[(asperities["step"] == 0) & (asperities["asperity"] == 1)].iloc[0]
+    hertz = rough.summit_hertz(case, derived, summit["normal_force_N"])
+    assert summit["max_pressure_MPa"] == pytest.approx(hertz.max_pressure, rel=0.03)
+    area = math.pi * hertz.semi_axis_x * hertz.semi_axis_y
+    assert area < summit["contact_area_mm2"] < 1.10 * area

@@ -43,6 +43,7 @@ from typing import Callable
 import numpy as np
 import pandas as pd
 
+from .analytic import hertz_elliptic
 from .freefem import run as run_freefem
 from .meshing import BlockMeshSpec, build_block_mesh
 from .rolling_sliding import block_edges, radii, write_block
@@ -131,8 +132,9 @@ class Loop:
         rows_y = self.nodes.rows
         self.cell_xi = self.nodes.spacing * ((np.arange(self.m) + self.m // 2) % self.m - self.m // 2)
         self.cell_heights = self.lattice.heights(self.cell_xi[:, None], rows_y[None, :])  # (m, rows)
-        self.edge = ((np.abs(self.nodes.ix) == np.abs(self.nodes.ix).max()) | (self.nodes.row == self.n_rows - 1)
-                     | ((not self.nodes.mirrored) & (self.nodes.row == 0)))
+        ix, row = self.nodes.ix, self.nodes.row
+        self.edge = ((ix == ix.min()) | (ix == ix.max()) | (row == self.n_rows - 1)
+                     | ((not self.nodes.mirrored) & (row == 0)))
 
     def gap(self, j: int, worn: np.ndarray) -> np.ndarray:
         """Gap at zero approach [mm] per node at phase j, the ball worn by `worn` (m x rows)."""
@@ -253,6 +255,16 @@ def run(loop: Loop, solve: Solver, worn: np.ndarray, n_start: int, n_end: int, s
         s += loop.slip * path[:, track].max() * dn  # the longest sliding path of a track point
         n += dn
         step += 1
+
+
+def summit_hertz(case: dict, derived: dict, force: float):
+    """Hertz contact (analytic.hertz_elliptic) of one summit carrying `force` [N]: near the
+    summit the gap is x^2/(2 R_x) + y^2/(2 R_y) + r^2/(2 R_as), so its principal curvatures
+    add the asperity's to the ball's."""
+    R_x, R_y = radii(case)
+    R_as = case["roughness"]["radius"]
+    return hertz_elliptic(force, 1.0 / (1.0 / R_x + 1.0 / R_as), 1.0 / (1.0 / R_y + 1.0 / R_as),
+                          derived["contact_modulus"])
 
 
 # --------------------------------------------------------------------------- the FE loop

@@ -271,11 +271,13 @@ def rolling_sliding_metrics(case: dict, derived: dict, history: pd.DataFrame, re
     return metrics
 
 
-def rough_rolling_sliding_metrics(case: dict, history: pd.DataFrame, asperities: pd.DataFrame, blocks: list[dict],
+def rough_rolling_sliding_metrics(case: dict, derived: dict, history: pd.DataFrame, asperities: pd.DataFrame,
+                                  blocks: list[dict],
                                   bem_history: pd.DataFrame, bem_asperities: pd.DataFrame,
                                   threshold_per_rev: float = 1e-4) -> dict:
-    """Final state of the rough ball's wear loop, the thesis' asperities 1-5 (mean pressure at
-    the start and the end, wear depth), Tamaas' loop beside it (differences FE / Tamaas - 1),
+    """Final state of the rough ball's wear loop, the thesis' asperities 1-5 (mean pressure and
+    force at the start and the end, wear depth), the fresh asperity 1 against Hertz at its own
+    load (rough_rolling_sliding.summit_hertz: mean pressure 2/3 p0), Tamaas' loop beside it (differences FE / Tamaas - 1),
     and the running-in verdicts (on the means over 20 equal intervals of revolutions): the
     revolution from which the normal force carried by asperities 1 and 4 (the later of the
     two: the load sharing behind the thesis' Fig. 5.20), their mean pressure, or the wear
@@ -311,11 +313,21 @@ def rough_rolling_sliding_metrics(case: dict, history: pd.DataFrame, asperities:
                 "initial_mean_pressure_MPa": float(fe["mean_pressure_MPa"].iloc[0]),
                 "mean_pressure_MPa": float(fe["mean_pressure_MPa"].iloc[-1]),
                 "initial_normal_force_N": float(fe["normal_force_N"].iloc[0]),
+                "initial_max_pressure_MPa": float(fe["max_pressure_MPa"].iloc[0]),
                 "normal_force_N": float(fe["normal_force_N"].iloc[-1]),
                 "wear_depth_um": float(fe["wear_depth_um"].iloc[-1]),
                 "bem_initial_mean_pressure_MPa": float(bem["mean_pressure_MPa"].iloc[0]) if len(bem) else None,
                 "bem_mean_pressure_MPa": float(bem["mean_pressure_MPa"].iloc[-1]) if len(bem) else None,
                 "bem_wear_depth_um": float(bem["wear_depth_um"].iloc[-1]) if len(bem) else None}
+    from .rough_rolling_sliding import summit_hertz
+
+    hertz = summit_hertz(case, derived, metrics["asperity_1"]["initial_normal_force_N"])
+    metrics["asperity_1"]["hertz_initial_mean_pressure_MPa"] = 2.0 / 3.0 * hertz.max_pressure
+    metrics["asperity_1"]["initial_mean_pressure_hertz_difference"] = _relative(
+        metrics["asperity_1"]["initial_mean_pressure_MPa"], 2.0 / 3.0 * hertz.max_pressure)
+    metrics["asperity_1"]["hertz_initial_max_pressure_MPa"] = hertz.max_pressure
+    metrics["asperity_1"]["initial_max_pressure_hertz_difference"] = _relative(
+        metrics["asperity_1"]["initial_max_pressure_MPa"], hertz.max_pressure)
     metrics.update({
         "normal_force_N": case["load"]["normal_force"], "asperities_in_contact": int(final["asperities_in_contact"]),
         "initial_asperities_in_contact": int(first["asperities_in_contact"]),
