@@ -207,12 +207,13 @@ def surface_roughness(loop: Loop, worn: np.ndarray, track: np.ndarray) -> tuple[
 
 
 def run(loop: Loop, solve: Solver, worn: np.ndarray, n_start: int, n_end: int, state: dict,
-        control: tuple[float, float, int], period: float | None, saved: set[int] = frozenset()):
-    """Wear increments from revolution n_start to n_end (stopping at every revolution of
-    `saved`). `state` carries step, sliding distance [mm], the fresh approach [mm] and the
-    track rows (set at the first call); the wear cap is `cap` times the approach, the
-    fresh smooth ball's (Hertz), the same for the FE and the Tamaas loops. Returns the history rows (the first at n_start), the
-    asperity rows, the worn cell at n_end, and the phase-0 pressure at n_start and n_end."""
+        control: tuple[float, float, int], period: float | None):
+    """Wear increments from revolution n_start to n_end. `state` carries the step, the
+    sliding distance [mm], the approach delta_0 of the cap [mm] (the smooth ball's Hertz
+    approach, the same for the FE and the Tamaas loops) and the track rows (set at the first
+    call). `control` is (c, cap, f N), `period` the time per revolution [s] or None.
+    Returns the history rows (the first at n_start), the asperity rows, the worn cell at
+    n_end, and the phase-0 pressure at n_start and n_end."""
     stability, cap, longest = control
     active = [None] * loop.m
     n, step, s = n_start, state["step"], state["sliding_distance_mm"]
@@ -249,8 +250,7 @@ def run(loop: Loop, solve: Solver, worn: np.ndarray, n_start: int, n_end: int, s
             return pd.DataFrame(rows), pd.concat(asperities, ignore_index=True), worn, start_pressure, first.pressure
         rho = loop.wear_rate * loop.slip * path.max() * math.pi * loop.E_star / (2.0 * loop.nodes.spacing)
         dn = min(stability / rho, cap * state["approach_mm"] / per_rev.max(), longest)
-        stop = min([t for t in saved if t > n] + [n_end])
-        dn = int(min(max(1, math.floor(dn)), stop - n))
+        dn = int(min(max(1, math.floor(dn)), n_end - n))
         worn = worn + per_rev * dn
         s += loop.slip * path[:, track].max() * dn  # the longest sliding path of a track point
         n += dn
