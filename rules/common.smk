@@ -81,7 +81,7 @@ def family(name):
     """A scenario's family of rules: its model, or rough_rolling_sliding_wear for a
     rolling_sliding_wear case with asperities (runin.rough_rolling_sliding)."""
     model = case(name)["model"]
-    if model == "rolling_sliding_wear" and case(name).get("roughness", "none") != "none":
+    if model == "rolling_sliding_wear" and scn.is_rough(case(name)):
         return "rough_rolling_sliding_wear"
     return model
 

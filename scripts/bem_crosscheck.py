@@ -10,7 +10,7 @@ from runin import scenario as scn
 
 name, case, derived = scn.load_resolved(snakemake.input.resolved)
 start = time.perf_counter()
-if case.get("roughness", "none") != "none":
+if scn.is_rough(case):
     history, asperities, maps = bem.rough_run(case, derived)
     asperities.to_csv(snakemake.output.asperities, index=False)
 else:

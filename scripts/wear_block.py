@@ -14,7 +14,7 @@ previous = Path(snakemake.input.previous[0]).parent if k > 1 else None
 if case["model"] != "rolling_sliding_wear":
     loop = sliding_wear
 else:
-    loop = rolling_sliding if case.get("roughness", "none") == "none" else rough_rolling_sliding
+    loop = rough_rolling_sliding if scn.is_rough(case) else rolling_sliding
 timing = loop.solve_block(case, derived, k, previous, out, Path(snakemake.log[0]))
 timing["job_s"] = provenance.process_age()
 Path(snakemake.output.timing).write_text(json.dumps(timing))

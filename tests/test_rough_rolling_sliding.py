@@ -1,6 +1,5 @@
 """The rough ball's rolling-sliding wear on asperity level (thesis section 5.3): Archard's
 global balance, the Tamaas cross-check, the thesis' asperity trends, increment halving."""
-import json
 import math
 
 import numpy as np
@@ -27,8 +26,9 @@ def fresh_loop(results):
 
 def test_a_revolution_wears_the_volume_of_archards_law(rough_rolling_sliding_results):
     """Over one pitch of the circumference the ball loses k_D F slip pitch per revolution
-    (Archard: volume = k_D F times the sliding distance, slip times the rolled length): a
-    check of the phase sweep's bookkeeping against the pipeline's own first wear rate."""
+    (Archard: volume = k_D F times the sliding distance, slip times the rolled length): the
+    sweep's sum over phases, its factor h and the mirrored rows' widths, on the FE
+    compliance; and the pipeline's first wear rate is this sweep's."""
     case, derived, comp, loop = fresh_loop(rough_rolling_sliding_results)
     _, per_rev, _ = loop.sweep(rough.fe_solver(comp, loop.load), np.zeros((loop.m, loop.n_rows)), [None] * loop.m)
     h = loop.nodes.spacing
@@ -38,6 +38,30 @@ def test_a_revolution_wears_the_volume_of_archards_law(rough_rolling_sliding_res
     assert volume == pytest.approx(expected, rel=1e-9)
     history = pd.read_csv(rough_rolling_sliding_results.path(CASE, "history.csv"))
     assert history["wear_rate_um_per_rev"].iloc[0] == pytest.approx(1e3 * per_rev.max(), rel=1e-9)
+
+
+def test_the_sweep_wears_the_body_point_under_the_pressure():
+    """A stub contact that loads one grid node at one phase only: the wear lands on the ball's
+    point there, column (ix - j) mod m of the cell, as k_D slip h p (x = xi + j h)."""
+    m, rows, ix0, j0, p0 = 6, 3, 3, 2, 100.0
+    ix, row = (a.ravel() for a in np.meshgrid(np.arange(-9, 10), np.arange(rows), indexing="ij"))
+    nodes = rough.Nodes(ix, row, 0.02 * row.astype(float), np.ones(ix.size), 0.02, mirrored=False)
+    loop = rough.Loop(nodes, rough.Lattice(0.05, 0.025, 0.12), np.zeros(ix.size), 1.0, 1e-8, 0.1, 1e5)
+    calls = []
+
+    def stub(gap, active):
+        p = np.zeros(ix.size)
+        if len(calls) == j0:
+            p[(ix == ix0) & (row == 1)] = p0
+        calls.append(gap)
+        return rough.Phase(p, p, p > 0, 0.0)
+
+    _, per_rev, path = loop.sweep(stub, np.zeros((m, rows)), [None] * m)
+    expected = np.zeros((m, rows))
+    expected[(ix0 - j0) % m, 1] = 1e-8 * 0.1 * 0.02 * p0
+    assert np.array_equal(per_rev, expected) and path.sum() == pytest.approx(0.02)
+    summits = [np.flatnonzero((gap == gap.min()) & (row == 0)) for gap in calls]
+    assert all(set(ix[s] % m) == {j} for j, s in enumerate(summits))  # the lattice moves by h a phase
 
 
 def test_the_fe_block_solve_matches_the_compliance_solve(rough_rolling_sliding_results):
@@ -60,8 +84,8 @@ def test_the_asperities_wear_flat_and_share_the_load_as_in_the_thesis(rough_roll
     m = rough_rolling_sliding_results.metrics(CASE)
     one, four = m["asperity_1"], m["asperity_4"]
     assert one["wear_depth_um"] > four["wear_depth_um"] > 0.0
-    assert m["asperity_2"]["wear_depth_um"] == one["wear_depth_um"]  # one row, one wear
     assert one["mean_pressure_MPa"] < 0.8 * one["initial_mean_pressure_MPa"]
+    assert four["normal_force_N"] > 1.05 * four["initial_normal_force_N"]  # the row beside takes load
     assert m["Ra_um"] < 0.95 * m["initial_Ra_um"]
     assert m["running_in_end"] is not None
     table = pd.read_csv(rough_rolling_sliding_results.path(CASE, "asperities.csv"))
@@ -69,8 +93,6 @@ def test_the_asperities_wear_flat_and_share_the_load_as_in_the_thesis(rough_roll
     profiles = pd.read_csv(rough_rolling_sliding_results.path(CASE, "profiles.csv"))
     summit = profiles[(profiles["x_mm"] == 0.0) & (profiles["y_mm"] == 0.0)].sort_values("revolutions")
     assert summit["z_um"].iloc[-1] == pytest.approx(-m["wear_depth_um"], rel=1e-9)
-    state = json.loads(rough_rolling_sliding_results.path(CASE, "work/wear/block_04/state.json").read_text())
-    assert state["revolutions"] == 2500
 
 
 def test_halving_the_increments_changes_the_wear_by_under_1_percent(rough_rolling_sliding_results):
@@ -89,14 +111,16 @@ def test_a_rough_ball_needs_spherical_asperities():
 
 
 def test_a_fresh_summit_is_hertzian_at_its_own_load():
-    """Asperity 1 of the fresh ball, on Tamaas' grid of 24 points per pitch (5 um): its largest
-    pressure and its contact area against Hertz for the summit's curvatures at the load it
-    carries (the other asperities change its load, not its shape). The area counts whole
-    grid cells, about half a cell too many round its edge."""
-    raw = rough_ball(**{"motion.revolutions": 1, "output.saved_revolutions": [1], "mesh.elements_per_pitch": 24})
+    """Asperity 1 of the fresh ball, one phase-0 solve on Tamaas' grid of 24 points per pitch
+    (5 um): its largest pressure and its contact area against Hertz for the summit's
+    curvatures at the load it carries (the other asperities change its load, not its shape).
+    The area counts whole grid cells, about half a cell too many round its edge."""
+    raw = rough_ball(**{"mesh.elements_per_pitch": 24})
     case, derived = scn.resolve("fine_summits", raw, "full")
-    _, asperities, _ = bem.rough_run(case, derived)
-    summit = asperities[(asperities["step"] == 0) & (asperities["asperity"] == 1)].iloc[0]
+    loop, solve = bem.rough_model(case, derived)
+    fresh = np.zeros((loop.m, loop.n_rows))
+    table = rough.asperity_table(loop, solve(loop.gap(0, fresh), None), fresh)
+    summit = table[table["asperity"] == 1].iloc[0]
     hertz = rough.summit_hertz(case, derived, summit["normal_force_N"])
     assert summit["max_pressure_MPa"] == pytest.approx(hertz.max_pressure, rel=0.03)
     area = math.pi * hertz.semi_axis_x * hertz.semi_axis_y

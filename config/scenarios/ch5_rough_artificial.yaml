@@ -35,7 +35,7 @@ friction: 0.6
 wear:
   specific_wear_rate: 1e-5 mm^3/(N*m)
 output:
-  # phase-0 pressure maps, worn cells and FE fields at the ends of these blocks
+  # phase-0 pressure maps and worn cells at the ends of these blocks (FE fields at their starts)
   saved_revolutions: [400, 800, 1600, 2500]
 reference:
   thesis_running_in_end_revolutions: 1600

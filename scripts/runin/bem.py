@@ -86,13 +86,11 @@ def _half_length(coords: np.ndarray, p: np.ndarray) -> float:
     return float(0.5 * (loaded.max() - loaded.min()) + 0.5 * (coords[1] - coords[0]))
 
 
-def rough_run(case: dict, derived: dict, domain_factor: float = 4.0):
-    """The rough ball's wear loop (runin.rough_rolling_sliding) on Tamaas: the same lattice,
-    phases, wear law and increment bounds on a periodic half-space grid of the FE grid's
-    spacing, `domain_factor` Hertz semi-axes either side of the centre in whole pitches (the
-    lattice stays periodic across the domain's edges). A periodic half-space has no absolute
-    approach, so interference_um is left out. Returns the history, the asperity rows and the
-    phase-0 pressure maps (x_mm, y_mm >= 0, p_MPa) at the block ends."""
+def rough_model(case: dict, derived: dict, domain_factor: float = 4.0):
+    """The rough ball's loop (runin.rough_rolling_sliding.Loop) on Tamaas' periodic
+    half-space grid of the FE grid's spacing, `domain_factor` Hertz semi-axes either side of
+    the centre in whole pitches (the lattice stays periodic across the domain's edges), and
+    its contact solver. A periodic half-space has no absolute approach: the solver's is NaN."""
     import tamaas as tm
 
     from . import rough_rolling_sliding as rough
@@ -115,17 +113,26 @@ def rough_run(case: dict, derived: dict, domain_factor: float = 4.0):
         p = np.asarray(model.traction, dtype=float).ravel().copy()
         return rough.Phase(p, p * h * h, p > 0.0, math.nan)
 
-    loop = rough.loop_of(case, derived, nodes)
-    worn = np.zeros((m, n_y))
+    return rough.loop_of(case, derived, nodes), solve
+
+
+def rough_run(case: dict, derived: dict):
+    """The rough ball's wear loop (runin.rough_rolling_sliding) on Tamaas (rough_model): the
+    same lattice, phases, wear law and increment bounds as the FE loop, interference_um NaN.
+    Returns the history, the asperity rows and the phase-0 pressure maps (x_mm, y_mm >= 0,
+    p_MPa) at the block ends."""
+    from . import rough_rolling_sliding as rough
+
+    loop, solve = rough_model(case, derived)
+    nodes = loop.nodes
+    worn = np.zeros((loop.m, loop.n_rows))
     state = {"step": 0, "sliding_distance_mm": 0.0, "approach_mm": derived["hertz_approach"]}
     edges = block_edges(case)
-    period = 2.0 * math.pi * case["geometry"]["radius"] / case["motion"]["velocity_1"] \
-        if case["motion"].get("velocity_1") else None
     histories, asperities, maps = [], [], []
     upper = nodes.y >= 0.0
     for k in range(1, len(edges)):
         rows, table, worn, p_start, p_end = rough.run(loop, solve, worn, edges[k - 1], edges[k], state,
-                                                      rough.control_of(case), period)
+                                                      rough.control_of(case), rough.period_of(case))
         state["step"] = int(rows["step"].iloc[-1])
         state["sliding_distance_mm"] = 1e3 * float(rows["sliding_distance_m"].iloc[-1])
         histories.append(rows if k == 1 else rows.iloc[1:])

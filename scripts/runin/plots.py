@@ -420,10 +420,10 @@ def fe_rolling_sliding(path, history: pd.DataFrame, summary: dict, title: str) -
     _save(fig, path)
 
 
-def pressure_maps(path, pressure: pd.DataFrame, title: str, most: int = 4) -> None:
+def pressure_maps(path, pressure: pd.DataFrame, title: str, most: int = 4, labels: dict | None = None) -> None:
     """Contact pressure over the modelled part of the contact at every saved state, or
     the first, middle and last of more than `most` (thesis Fig. 5.11, 5.15), on one colour
-    scale."""
+    scale; `labels` (text -> (x, y) [mm]) are written on every map."""
     states = sorted(pressure["revolutions"].unique())
     chosen = states if len(states) <= most else [states[i] for i in sorted({0, len(states) // 2, len(states) - 1})]
     fig, axes = plt.subplots(1, len(chosen), figsize=(3.6 * len(chosen) + 0.8, 3.6), squeeze=False)
@@ -433,9 +433,11 @@ def pressure_maps(path, pressure: pd.DataFrame, title: str, most: int = 4) -> No
         shown = ax.tricontourf(frame["x_mm"], frame["y_mm"], frame["p_MPa"], levels=np.linspace(0.0, top, 21),
                                cmap="viridis")
         ax.set_aspect("equal")
+        for text, (x, y) in (labels or {}).items():
+            ax.annotate(text, (x, y), xytext=(4, 4), textcoords="offset points", color="white", fontsize=8)
         ax.set_xlabel("x, rolling direction (mm)")
-        ax.set_ylabel("y, lateral (mm)")
         ax.set_title(f"{n:g} revolutions, max {frame['p_MPa'].max():.0f} MPa", fontsize=9)
+    axes[0, 0].set_ylabel("y, lateral (mm)")
     fig.colorbar(shown, ax=list(axes[0]), label="contact pressure (MPa)")
     fig.suptitle(title)
     fig.savefig(path, dpi=110)
@@ -489,7 +491,7 @@ def asperity_histories(path, asperities: pd.DataFrame, bem: pd.DataFrame, summar
     fig, axes = plt.subplots(1, 3, figsize=(13.5, 4.2))
     for number, colour in zip((1, 2, 3, 4, 5), ("C0", "C1", "C2", "C3", "C4")):
         for table, style, source in ((asperities, "-", "FE"), (bem, "--", "Tamaas")):
-            rows = table[table["asperity"] == number].drop_duplicates("step")
+            rows = table[table["asperity"] == number]
             if not len(rows) or (number == 5 and source == "Tamaas"):
                 continue
             for ax, column in zip(axes[:2], ("mean_pressure_MPa", "normal_force_N")):

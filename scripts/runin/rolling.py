@@ -22,6 +22,7 @@ from .freefem import run as run_freefem
 from .histories import read_info, read_surface
 from .meshing import BodyMeshSpec, build_body_mesh
 from .roughness import Surface
+from .scenario import is_rough
 from .static_contact import CONTROL_CODES, Step, body_profile, solver_options, write_program
 
 
@@ -71,7 +72,7 @@ def solve(case: dict, derived: dict, workdir: Path, log: Path) -> dict:
     steps = program(case, derived)
     write_program(steps, workdir / "program.txt")
     options = solver_options(case, derived, workdir)
-    options.update(mirror=0, cfX=steps[0].x, depthX=0.0, shiftGap=int(case.get("roughness", "none") == "none"))
+    options.update(mirror=0, cfX=steps[0].x, depthX=0.0, shiftGap=int(not is_rough(case)))
     freefem = run_freefem("contact2d.edp", options, log)
     return {"meshing": meshing, "freefem": freefem, "solves": 1, "rolling_steps": len(steps),
             "mesh_triangles": stats.triangles, "mesh_min_quality": stats.min_quality}

@@ -200,10 +200,14 @@ def asperity_number(site: tuple[int, int]) -> int:
 
 
 def surface_roughness(loop: Loop, worn: np.ndarray, track: np.ndarray) -> tuple[float, float]:
-    """Ra and Rq [mm] of the worn ball over one pitch of the track's rows (`track`, bool per row)."""
+    """Ra and Rq [mm] of the worn ball over one pitch of the track's rows (`track`, bool per
+    row); in a mirrored grid a row off the axis stands for itself and its mirror image."""
     z = (loop.cell_heights - worn)[:, track]
-    deviation = z - z.mean()
-    return float(np.abs(deviation).mean()), float(np.sqrt((deviation**2).mean()))
+    rows = np.arange(loop.n_rows)[track]
+    weights = np.broadcast_to(np.where(loop.nodes.mirrored & (rows > 0), 2.0, 1.0), z.shape)
+    deviation = z - np.average(z, weights=weights)
+    return (float(np.average(np.abs(deviation), weights=weights)),
+            float(np.sqrt(np.average(deviation**2, weights=weights))))
 
 
 def run(loop: Loop, solve: Solver, worn: np.ndarray, n_start: int, n_end: int, state: dict,
@@ -252,7 +256,7 @@ def run(loop: Loop, solve: Solver, worn: np.ndarray, n_start: int, n_end: int, s
         dn = min(stability / rho, cap * state["approach_mm"] / per_rev.max(), longest)
         dn = int(min(max(1, math.floor(dn)), n_end - n))
         worn = worn + per_rev * dn
-        s += loop.slip * path[:, track].max() * dn  # the longest sliding path of a track point
+        s += loop.slip * path.max() * dn  # the longest sliding path of a point of the ball
         n += dn
         step += 1
 
@@ -268,6 +272,12 @@ def summit_hertz(case: dict, derived: dict, force: float):
 
 
 # --------------------------------------------------------------------------- the FE loop
+
+def period_of(case: dict) -> float | None:
+    """Time per revolution of the ball [s], None without motion.velocity_1."""
+    V1 = case["motion"].get("velocity_1")
+    return 2.0 * math.pi * case["geometry"]["radius"] / V1 if V1 else None
+
 
 def lattice_of(case: dict) -> Lattice:
     spec = case["roughness"]
@@ -372,10 +382,9 @@ def solve_block(case: dict, derived: dict, k: int, previous: Path | None, out: P
                  matrix=comp.matrix)
         (fe / "compliance.txt").unlink()  # the text form is ten times larger
     loop = loop_of(case, derived, fe_nodes(comp, h))
-    period = 2.0 * math.pi * case["geometry"]["radius"] / case["motion"]["velocity_1"] \
-        if case["motion"].get("velocity_1") else None
     rows, asperities, worn_end, p_start, p_end = run(loop, fe_solver(comp, case["load"]["normal_force"]), worn,
-                                                     state["revolutions"], edges[k], state, control_of(case), period)
+                                                     state["revolutions"], edges[k], state, control_of(case),
+                                                     period_of(case))
     asperities.to_csv(out / "asperities.csv", index=False)
     np.save(out / "worn.npy", worn_end)
     _cell_table(loop, worn_end).to_csv(out / "worn.csv", index=False)

@@ -86,6 +86,11 @@ def _schema():
     return yaml.safe_load(SCHEMA_PATH.read_text())
 
 
+def is_rough(case: dict) -> bool:
+    """The scenario gives a roughness of its deformable body."""
+    return case.get("roughness", "none") != "none"
+
+
 def get(tree: dict, dotted: str, default=None):
     node = tree
     for part in dotted.split("."):
@@ -239,7 +244,7 @@ def _hardening_table(name: str, case: dict) -> tuple[list[list[float]], float] |
 
 def _static_defaults(name: str, case: dict, profile: str) -> dict:
     """Defaults of a static_contact scenario; returns the derived analytic values (solver units)."""
-    if case["model"] == "static_contact" and case.get("roughness", "none") != "none":
+    if case["model"] == "static_contact" and is_rough(case):
         raise ScenarioError(name, "roughness", case["roughness"],
                             "not implemented in this version: static_contact presses smooth bodies")
     dimension = case.get("dimension")
@@ -440,7 +445,7 @@ def _giwm_defaults(name: str, case: dict, profile: str) -> dict:
 
 def _smooth_elastic_only(name: str, case: dict, loop: str) -> None:
     """Refuse a rough or a plastic body in a wear loop that runs smooth elastic ones."""
-    if case.get("roughness", "none") != "none":
+    if is_rough(case):
         raise ScenarioError(name, "roughness", case["roughness"],
                             f"not implemented in this version: the {loop} runs smooth bodies")
     if case["material"].get("yield_stress") is not None:
@@ -601,7 +606,7 @@ def _rolling_sliding_defaults(name: str, case: dict, profile: str) -> dict:
         raise ScenarioError(name, "geometry.kind", geometry["kind"], f"rolling_sliding_wear models one of {sorted(kinds)}")
     if case.get("dimension") != "3d":
         raise ScenarioError(name, "dimension", case.get("dimension"), "rolling_sliding_wear runs in 3d")
-    rough = case.get("roughness", "none") != "none"
+    rough = is_rough(case)
     if rough:
         _spherical_asperities_only(name, case)
     else:

@@ -289,7 +289,7 @@ def rough_rolling_sliding_metrics(case: dict, derived: dict, history: pd.DataFra
     final, first = history.iloc[-1], history.iloc[0]
 
     def asperity(table: pd.DataFrame, number: int) -> pd.DataFrame:
-        return table[table["asperity"] == number].drop_duplicates("step").set_index("revolutions")
+        return table[table["asperity"] == number].set_index("revolutions")
 
     one, four = asperity(asperities, 1), asperity(asperities, 4)
     both = one.index.intersection(four.index)
