@@ -15,12 +15,11 @@ if scn.is_rough(case):
     asperities.to_csv(snakemake.output.asperities, index=False)
 else:
     R_x, R_y = rolling_sliding.radii(case)
+    _, cap, longest = rolling_sliding.control_of(case)  # the FE's bounds
     history, maps = bem.run(case["load"]["normal_force"], R_x, R_y, derived["contact_modulus"],
                             (derived["hertz_semi_axis_x"], derived["hertz_semi_axis_y"]),
                             case["wear"]["specific_wear_rate"], derived["slip"], int(case["motion"]["revolutions"]),
-                            derived["hertz_approach"], case["solver"]["wear_step_fraction"],  # the FE's bounds
-                            stations=rolling_sliding.block_edges(case),
-                            longest=max(1, int(case["solver"]["increment_fraction"] * case["motion"]["revolutions"])))
+                            derived["hertz_approach"], cap, stations=rolling_sliding.block_edges(case), longest=longest)
 history.to_csv(snakemake.output.history, index=False)
 maps.to_csv(snakemake.output.pressure, index=False)
 Path(snakemake.output.timing).write_text(json.dumps({"cross_check": time.perf_counter() - start,

@@ -48,14 +48,12 @@ def test_the_sweep_wears_the_body_point_under_the_pressure():
     nodes = rough.Nodes(ix, row, 0.02 * row.astype(float), np.ones(ix.size), 0.02, mirrored=False)
     loop = rough.Loop(nodes, rough.Lattice(0.05, 0.025, 0.12), np.zeros(ix.size), 1.0, 1e-8, 0.1, 1e5)
     calls = []
-
     def stub(gap, active):
         p = np.zeros(ix.size)
         if len(calls) == j0:
             p[(ix == ix0) & (row == 1)] = p0
         calls.append(gap)
         return rough.Phase(p, p, p > 0, 0.0)
-
     _, per_rev, path = loop.sweep(stub, np.zeros((m, rows)), [None] * m)
     expected = np.zeros((m, rows))
     expected[(ix0 - j0) % m, 1] = 1e-8 * 0.1 * 0.02 * p0

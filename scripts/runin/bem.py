@@ -27,7 +27,7 @@ import math
 import numpy as np
 import pandas as pd
 
-from .rolling_sliding import block_edges
+from .rolling_sliding import block_edges, control_of, motion_of
 
 
 def run(force: float, radius_x: float, radius_y: float, E_star: float, semi_axes: tuple[float, float],
@@ -132,7 +132,7 @@ def rough_run(case: dict, derived: dict):
     upper = nodes.y >= 0.0
     for k in range(1, len(edges)):
         rows, table, worn, p_start, p_end = rough.run(loop, solve, worn, edges[k - 1], edges[k], state,
-                                                      rough.control_of(case), rough.period_of(case))
+                                                      control_of(case), motion_of(case, derived).period)
         state["step"] = int(rows["step"].iloc[-1])
         state["sliding_distance_mm"] = 1e3 * float(rows["sliding_distance_m"].iloc[-1])
         histories.append(rows if k == 1 else rows.iloc[1:])

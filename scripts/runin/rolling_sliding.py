@@ -152,6 +152,14 @@ class Motion:
     period: float | None
 
 
+def control_of(case: dict) -> tuple[float, float, int]:
+    """The increment bounds of a wear loop: (stability factor c, wear cap fraction, longest
+    increment f N in whole revolutions)."""
+    solver = case["solver"]
+    return (solver["stability_factor"], solver["wear_step_fraction"],
+            max(1, math.floor(solver["increment_fraction"] * case["motion"]["revolutions"])))
+
+
 def motion_of(case: dict, derived: dict) -> Motion:
     V1 = case["motion"].get("velocity_1")
     period = 2.0 * math.pi * case["geometry"]["radius"] / V1 if V1 else None
@@ -256,11 +264,9 @@ def solve_block(case: dict, derived: dict, k: int, previous: Path | None, out: P
     grid = Grid.of(comp, spec.zone_y / round(spec.zone_y / h))
     worn_rows = np.interp(grid.y, worn["y_mm"], worn["w_mm"], right=0.0)
     gap_shape = comp.x**2 / (2.0 * R_x) + comp.lateral**2 / (2.0 * R_y) - comp.y0
-    solver = case["solver"]
     rows, worn_end, p_start, p_end = run_block(
         comp, grid, gap_shape, worn_rows, load, motion_of(case, derived), state["revolutions"], edges[k], state,
-        (solver["stability_factor"], solver["wear_step_fraction"],
-         max(1, math.floor(solver["increment_fraction"] * case["motion"]["revolutions"]))), derived["hertz_approach"])
+        control_of(case), derived["hertz_approach"])
     pd.DataFrame({"y_mm": grid.y, "w_mm": worn_end}).to_csv(out / "worn.csv", index=False)
     last = write_block(out, k, rows, stats, comp, (p_start, p_end), {
         "revolutions": edges[k], "compliance_max_pressure_MPa": float(rows["max_pressure_MPa"].iloc[0]),

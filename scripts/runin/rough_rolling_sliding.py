@@ -46,7 +46,7 @@ import pandas as pd
 from .analytic import hertz_elliptic
 from .freefem import run as run_freefem
 from .meshing import BlockMeshSpec, build_block_mesh
-from .rolling_sliding import block_edges, radii, write_block
+from .rolling_sliding import block_edges, control_of, motion_of, radii, write_block
 from .roughness import asperity_heights
 from .wear import Compliance, chained_rows, contact_solve, nodal_pressure
 
@@ -112,8 +112,10 @@ Solver = Callable[[np.ndarray, np.ndarray | None], Phase]
 
 @dataclass
 class Loop:
-    """The wear loop's fixed data: nodes, lattice, per-phase body columns and macro gap,
-    normal force [N], k_D [mm^2/N], slip, contact modulus E* [MPa]."""
+    """The wear loop's fixed data: nodes, lattice, macro gap [mm] per node, normal force [N],
+    k_D [mm^2/N], slip, contact modulus E* [MPa]; and, built once, per phase j the body cell
+    of every node (flat index into the m x rows cell), its gap before wear and the nodes on
+    the base between the caps, and every node's lattice site."""
 
     nodes: Nodes
     lattice: Lattice
@@ -128,26 +130,27 @@ class Loop:
         if abs(self.m * self.nodes.spacing - self.lattice.pitch) > 1e-9 * self.lattice.pitch:
             raise ValueError(f"the grid spacing {self.nodes.spacing} mm does not divide the pitch {self.lattice.pitch} mm")
         self.n_rows = int(self.nodes.row.max() + 1)
-        self.columns = [(self.nodes.ix - j) % self.m for j in range(self.m)]  # body column a of each node at phase j
-        rows_y = self.nodes.rows
-        self.cell_xi = self.nodes.spacing * ((np.arange(self.m) + self.m // 2) % self.m - self.m // 2)
-        self.cell_heights = self.lattice.heights(self.cell_xi[:, None], rows_y[None, :])  # (m, rows)
         ix, row = self.nodes.ix, self.nodes.row
+        self.cell_xi = self.nodes.spacing * ((np.arange(self.m) + self.m // 2) % self.m - self.m // 2)
+        self.cell_heights = self.lattice.heights(self.cell_xi[:, None], self.nodes.rows[None, :])  # (m, rows)
+        self.cells = [((ix - j) % self.m) * self.n_rows + row for j in range(self.m)]  # x = xi + j h
+        heights = self.cell_heights.ravel()
+        self.unworn_gap = [self.macro - heights[cell] for cell in self.cells]
+        self.on_base = [heights[cell] <= -self.lattice.height + 1e-12 for cell in self.cells]
+        self.sites = self.lattice.site(self.nodes.x, self.nodes.y)
         self.edge = ((ix == ix.min()) | (ix == ix.max()) | (row == self.n_rows - 1)
                      | ((not self.nodes.mirrored) & (row == 0)))
 
     def gap(self, j: int, worn: np.ndarray) -> np.ndarray:
         """Gap at zero approach [mm] per node at phase j, the ball worn by `worn` (m x rows)."""
-        a, r = self.columns[j], self.nodes.row
-        return self.macro - self.cell_heights[a, r] + worn[a, r]
+        return self.unworn_gap[j] + worn.ravel()[self.cells[j]]
 
     def _check(self, j: int, phase: Phase) -> None:
         """Refuse a contact at the edge of the grid, or on the base between the caps."""
         if phase.active[self.edge].any():
             raise RuntimeError("the contact reached the edge of the contact grid: widen it "
                                "(mesh.zone_factor_x, mesh.zone_factor_y)")
-        on_base = self.cell_heights[self.columns[j], self.nodes.row] <= -self.lattice.height + 1e-12
-        if (phase.active & on_base).any():
+        if (phase.active & self.on_base[j]).any():
             raise RuntimeError("the contact reached the base between the asperities: the model needs "
                                "roughness.height above the asperities' approach plus their wear")
 
@@ -156,11 +159,10 @@ class Loop:
         path length in contact per revolution [mm] of each body cell point (m x rows)."""
         phases, per_rev, path = [], np.zeros((self.m, self.n_rows)), np.zeros((self.m, self.n_rows))
         flat = self.m * self.n_rows
-        for j in range(self.m):
+        for j, cell in enumerate(self.cells):
             phase = solve(self.gap(j, worn), active[j])
             active[j] = phase.active
             self._check(j, phase)
-            cell = self.columns[j] * self.n_rows + self.nodes.row
             per_rev += np.bincount(cell, weights=phase.pressure, minlength=flat).reshape(self.m, self.n_rows)
             path += np.bincount(cell, weights=phase.active.astype(float), minlength=flat).reshape(self.m, self.n_rows)
             phases.append(phase)
@@ -174,7 +176,7 @@ def asperity_table(loop: Loop, phase: Phase, worn: np.ndarray) -> pd.DataFrame:
     and the wear depth of its row [um] (the largest in its cell). In a mirrored grid an
     off-axis asperity stands for itself and its mirror image (j < 0), both listed."""
     nodes, lattice = loop.nodes, loop.lattice
-    i, j = lattice.site(nodes.x, nodes.y)
+    i, j = loop.sites
     loaded = phase.active & (phase.pressure > 0.0)
     cell_rows = lattice.site(np.zeros(loop.n_rows), nodes.rows)[1]
     records = []
@@ -224,7 +226,7 @@ def run(loop: Loop, solve: Solver, worn: np.ndarray, n_start: int, n_end: int, s
     rows, asperities, start_pressure = [], [], None
     while True:
         phases, per_rev, path = loop.sweep(solve, worn, active)
-        first = phases[0]
+        first, first_gap = phases[0], loop.gap(0, worn)
         if "track" not in state:
             state["track"] = [bool(t) for t in np.isin(np.arange(loop.n_rows),
                                                         np.unique(np.concatenate([loop.nodes.row[p.active] for p in phases])))]
@@ -237,7 +239,7 @@ def run(loop: Loop, solve: Solver, worn: np.ndarray, n_start: int, n_end: int, s
         a_x = 0.5 * (x_loaded.max() - x_loaded.min()) + 0.5 * loop.nodes.spacing
         row = {"step": step, "revolutions": n, "sliding_distance_m": s / 1e3, "normal_force_N": loop.load,
                "wear_depth_um": 1e3 * worn.max(), "wear_rate_um_per_rev": 1e3 * per_rev.max(),
-               "interference_um": 1e3 * (first.approach - loop.gap(0, worn).min()),
+               "interference_um": 1e3 * (first.approach - first_gap.min()),
                "max_pressure_MPa": max(float(p.pressure.max()) for p in phases),
                "max_pressure_phase0_MPa": float(first.pressure.max()),
                "mean_pressure_MPa": loop.load / area, "contact_area_mm2": area,
@@ -273,12 +275,6 @@ def summit_hertz(case: dict, derived: dict, force: float):
 
 # --------------------------------------------------------------------------- the FE loop
 
-def period_of(case: dict) -> float | None:
-    """Time per revolution of the ball [s], None without motion.velocity_1."""
-    V1 = case["motion"].get("velocity_1")
-    return 2.0 * math.pi * case["geometry"]["radius"] / V1 if V1 else None
-
-
 def lattice_of(case: dict) -> Lattice:
     spec = case["roughness"]
     return Lattice(spec["radius"], spec["height"], spec["pitch"])
@@ -303,15 +299,9 @@ def fe_solver(comp: Compliance, load: float) -> Solver:
 
 def loop_of(case: dict, derived: dict, nodes: Nodes) -> Loop:
     R_x, R_y = radii(case)
+    motion = motion_of(case, derived)
     return Loop(nodes, lattice_of(case), nodes.x**2 / (2.0 * R_x) + nodes.y**2 / (2.0 * R_y),
-                case["load"]["normal_force"], case["wear"]["specific_wear_rate"], derived["slip"],
-                derived["contact_modulus"])
-
-
-def control_of(case: dict) -> tuple[float, float, int]:
-    solver = case["solver"]
-    return (solver["stability_factor"], solver["wear_step_fraction"],
-            max(1, math.floor(solver["increment_fraction"] * case["motion"]["revolutions"])))
+                case["load"]["normal_force"], motion.wear_rate, motion.slip, derived["contact_modulus"])
 
 
 def block_mesh_spec(case: dict, derived: dict) -> BlockMeshSpec:
@@ -369,22 +359,22 @@ def solve_block(case: dict, derived: dict, k: int, previous: Path | None, out: P
                "guess": derived["hertz_approach"], "zone": spec.zone_x[1] * (1 + 1e-9),
                "zoneY": spec.zone_y * (1 + 1e-9), "compliance": int(previous is None)}
     if previous is None:  # the fresh ball on the zone's grid, which the compliance's DOFs will be
-        grid = Nodes(*_zone_grid(spec, h), h, mirrored=True)
-        worn = np.zeros((int(round(case["roughness"]["pitch"] / h)), grid.row.max() + 1))
+        loop = loop_of(case, derived, Nodes(*_zone_grid(spec, h), h, mirrored=True))
+        worn = np.zeros((loop.m, loop.n_rows))
     else:
         comp = Compliance(**dict(np.load(first / "fe" / "compliance.npz")))
-        grid, worn = fe_nodes(comp, h), np.load(previous / "worn.npy")
-    write_body_map(loop_of(case, derived, grid), worn, fe / "body.txt")
+        loop, worn = loop_of(case, derived, fe_nodes(comp, h)), np.load(previous / "worn.npy")
+    write_body_map(loop, worn, fe / "body.txt")
     freefem = run_freefem("compliance3d.edp", options, log)
     if previous is None:
         comp = Compliance.read(fe / "compliance.txt")
         np.savez(fe / "compliance.npz", x=comp.x, lateral=comp.lateral, y0=comp.y0, weight=comp.weight,
                  matrix=comp.matrix)
         (fe / "compliance.txt").unlink()  # the text form is ten times larger
-    loop = loop_of(case, derived, fe_nodes(comp, h))
+        loop = loop_of(case, derived, fe_nodes(comp, h))  # the same grid, with the DOFs' boundary weights
     rows, asperities, worn_end, p_start, p_end = run(loop, fe_solver(comp, case["load"]["normal_force"]), worn,
                                                      state["revolutions"], edges[k], state, control_of(case),
-                                                     period_of(case))
+                                                     motion_of(case, derived).period)
     asperities.to_csv(out / "asperities.csv", index=False)
     np.save(out / "worn.npy", worn_end)
     _cell_table(loop, worn_end).to_csv(out / "worn.csv", index=False)

@@ -10,6 +10,7 @@ import numpy as np
 import pandas as pd
 
 from .histories import force_column, peak_rows, residual_rows, size_column
+from .rough_rolling_sliding import summit_hertz
 
 
 def _relative(value: float, reference: float) -> float:
@@ -319,8 +320,6 @@ def rough_rolling_sliding_metrics(case: dict, derived: dict, history: pd.DataFra
                 "bem_initial_mean_pressure_MPa": float(bem["mean_pressure_MPa"].iloc[0]) if len(bem) else None,
                 "bem_mean_pressure_MPa": float(bem["mean_pressure_MPa"].iloc[-1]) if len(bem) else None,
                 "bem_wear_depth_um": float(bem["wear_depth_um"].iloc[-1]) if len(bem) else None}
-    from .rough_rolling_sliding import summit_hertz
-
     hertz = summit_hertz(case, derived, metrics["asperity_1"]["initial_normal_force_N"])
     metrics["asperity_1"]["hertz_initial_mean_pressure_MPa"] = 2.0 / 3.0 * hertz.max_pressure
     metrics["asperity_1"]["initial_mean_pressure_hertz_difference"] = _relative(
