@@ -12,6 +12,10 @@ run:
   - ch4_giwm_aisi52100
   - ch4_pin_hegadekatte
   - ch4_pin_aisi52100
+  - ch4_pin_podra
+  - ch4_rough_pin_artificial
+  - ch4_rough_pin_artificial_r50
+  - ch4_rough_pin_real
   - ch5_giwm_table51
   - ch5_fe_table51
   - ch5_fe_table51_rigid

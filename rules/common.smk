@@ -78,11 +78,12 @@ CODE = sorted(str(p) for p in [*(ROOT / "scripts" / "runin").glob("*.py"), *(ROO
 
 
 def family(name):
-    """A scenario's family of rules: its model, or rough_rolling_sliding_wear for a
-    rolling_sliding_wear case with asperities (runin.rough_rolling_sliding)."""
+    """A scenario's family of rules: its model, or rough_<model> for a rolling_sliding_wear
+    or sliding_wear case with a rough worn body (runin.rough_rolling_sliding,
+    runin.rough_sliding_wear)."""
     model = case(name)["model"]
-    if model == "rolling_sliding_wear" and scn.is_rough(case(name)):
-        return "rough_rolling_sliding_wear"
+    if model in ("rolling_sliding_wear", "sliding_wear") and scn.is_rough(case(name)):
+        return f"rough_{model}"
     return model
 
 

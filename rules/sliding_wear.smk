@@ -129,3 +129,71 @@ rule plot_friction:
         runtime=5,
     script:
         "../scripts/plot_friction.py"
+
+
+# A rough pin in 3D (runin.rough_sliding_wear): the same chain of blocks, with asperity rows
+# per block; block 1 writes the flat block's compliance, which every later block reads.
+use rule wear_block as rough_sliding_block with:
+    output:
+        state=f"{RESULTS}/{{name}}/work/wear/block_{{block}}/state.json",
+        worn=f"{RESULTS}/{{name}}/work/wear/block_{{block}}/worn.csv",
+        rows=f"{RESULTS}/{{name}}/work/wear/block_{{block}}/rows.csv",
+        asperities=f"{RESULTS}/{{name}}/work/wear/block_{{block}}/asperities.csv",
+        pressure_start=f"{RESULTS}/{{name}}/work/wear/block_{{block}}/pressure_start.csv",
+        pressure_end=f"{RESULTS}/{{name}}/work/wear/block_{{block}}/pressure_end.csv",
+        fields=directory(f"{RESULTS}/{{name}}/work/wear/block_{{block}}/fe"),
+        timing=f"{RESULTS}/{{name}}/work/wear/block_{{block}}/timing.json",
+    wildcard_constraints:
+        name=names_of("rough_sliding_wear"),
+    resources:
+        mem_mb=4000,
+        runtime=30,
+
+
+rule collect_rough_sliding:
+    input:
+        resolved=f"{RESULTS}/{{name}}/resolved.yaml",
+        blocks=lambda wc: [f"{wear_block_dir(wc.name, b)}/state.json" for b in wear_blocks(wc.name)],
+        code=CODE,
+    output:
+        history=f"{RESULTS}/{{name}}/history.csv",
+        asperities=f"{RESULTS}/{{name}}/asperities.csv",
+        pressure=f"{RESULTS}/{{name}}/pressure.csv",
+        profiles=f"{RESULTS}/{{name}}/profiles.csv",
+        summary=f"{RESULTS}/{{name}}/summary.json",
+        fields=directory(f"{RESULTS}/{{name}}/fields"),
+    wildcard_constraints:
+        name=names_of("rough_sliding_wear"),
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    script:
+        "../scripts/collect_rough_sliding.py"
+
+
+rule plot_rough_sliding:
+    input:
+        history=f"{RESULTS}/{{name}}/history.csv",
+        asperities=f"{RESULTS}/{{name}}/asperities.csv",
+        pressure=f"{RESULTS}/{{name}}/pressure.csv",
+        profiles=f"{RESULTS}/{{name}}/profiles.csv",
+        summary=f"{RESULTS}/{{name}}/summary.json",
+        code=CODE,
+    output:
+        wear=report(f"{RESULTS}/{{name}}/wear.png", caption="../report/rough_sliding.rst", category="Sliding wear",
+                    subcategory="{name}"),
+        asperities=report(f"{RESULTS}/{{name}}/asperities.png", caption="../report/pin_asperities.rst",
+                          category="Sliding wear", subcategory="{name}"),
+        maps=report(f"{RESULTS}/{{name}}/pressure_maps.png", caption="../report/pin_pressure_maps.rst",
+                    category="Sliding wear", subcategory="{name}"),
+        profiles=report(f"{RESULTS}/{{name}}/worn_profiles.png", caption="../report/pin_worn_profiles.rst",
+                        category="Sliding wear", subcategory="{name}"),
+    wildcard_constraints:
+        name=names_of("rough_sliding_wear"),
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    script:
+        "../scripts/plot_rough_sliding.py"

@@ -26,7 +26,8 @@ MODEL_PLOTS = {"static_contact": STATIC_PLOTS, "rolling_contact": ["rolling"], "
                "giwm_rolling_sliding": ["wear"], "sliding_wear": ["wear", "pressure_distributions"],
                "lubricated_running_in": ["load_sharing", "ehl_film"],
                "rolling_sliding_wear": ["wear", "pressure_maps", "worn_profiles"],
-               "rough_rolling_sliding_wear": ["wear", "asperities", "pressure_maps", "worn_profiles"]}
+               "rough_rolling_sliding_wear": ["wear", "asperities", "pressure_maps", "worn_profiles"],
+               "rough_sliding_wear": ["wear", "asperities", "pressure_maps", "worn_profiles"]}
 
 
 def final_outputs():
@@ -39,7 +40,7 @@ def final_outputs():
         outputs += [f"{RESULTS}/{name}/{plot}.png" for plot in MODEL_PLOTS[family(name)]]
         if model == "static_contact" and has_mesh_study(name):
             outputs.append(f"{RESULTS}/{name}/mesh_study.png")
-        if model == "sliding_wear" and case(name).get("friction"):
+        if family(name) == "sliding_wear" and case(name).get("friction"):
             outputs.append(f"{RESULTS}/{name}/friction.png")
     for name in sweeps_of("static_contact"):
         outputs.append(f"{RESULTS}/{name}/sweep_validation.png")

@@ -132,6 +132,25 @@ def rough_rolling_sliding_results(tmp_path_factory) -> Results:
     return _checked_run(folder, ["ch5_rough_artificial", "rough_half_steps"], "quick", extra, bitwise=False)
 
 
+def rough_pin(**overrides) -> dict:
+    """ch4_rough_pin_artificial with dotted-key overrides."""
+    return shipped("ch4_rough_pin_artificial", **overrides)
+
+
+@pytest.fixture(scope="session")
+def rough_pin_results(tmp_path_factory) -> Results:
+    """Both rough pins at the quick profile, the artificial one also with its increment
+    bounds halved, and its fresh summit on a grid of 40 spacings per pitch (1 m, one block)."""
+    folder = tmp_path_factory.mktemp("rough_pins")
+    extra = folder / "extra.yaml"
+    halved = rough_pin(**{"solver.stability_factor": 0.25, "solver.wear_step_fraction": 0.02})
+    fine = rough_pin(**{"mesh.elements_per_pitch": 40, "mesh.zone_half_width": "12 um",
+                        "motion.sliding_distance": "1 m", "solver.wear_blocks": 1})
+    extra.write_text(yaml.safe_dump({"scenarios": {"rough_pin_half_steps": halved, "rough_pin_fine_summit": fine}}))
+    return _checked_run(folder, ["ch4_rough_pin_artificial", "ch4_rough_pin_real", "rough_pin_half_steps",
+                                 "rough_pin_fine_summit"], "quick", extra, bitwise=False)
+
+
 @pytest.fixture(scope="session")
 def full_results(tmp_path_factory) -> Results:
     """The validation scenarios at their default (full) resolution."""

@@ -1,9 +1,13 @@
 # Thesis section 4.3.1, Table 4.1, Fig. 4.12-4.18: the Hegadekatte pin covered with spherical
 # asperities, R_as = 25 um at 9.69 um spacing (Ra 0.348 um) and R_as = 50 um at 13.85 um
 # (Ra 0.340 um).
-# Assumption: the asperity heights are derived from the printed Ra when the rough-pin model
-# lands (they are not given); 3D.
-# Not runnable yet: the rough sliding wear model is a next step.
+# Assumptions: the caps sit on a square lattice with a summit at the apex. The spacing is the
+# clear distance between neighbouring cap bases: read as the distance of their centres, no
+# cap height reaches the printed Ra (touching caps give 0.12 um). The cap height follows from
+# the printed Ra (profiles along the sliding direction): 2.10 um, pitch 29.8 um for R_as =
+# 25 um (2.07 um and 42.3 um for 50 um: the two rows of Table 4.1 share the height).
+# 20 m of sliding (not given: the centre cap wears down to its neighbours' level and they
+# enter the contact). Frictionless loop (like materials: mu p leaves the pressure as it is).
 model: sliding_wear
 dimension: 3d
 geometry:
@@ -19,7 +23,7 @@ roughness:
   kind: artificial
   shape: spherical
   radius: 25 um
-  pitch: 9.69 um
+  edge_spacing: 9.69 um
   Ra: 0.348 um
 load:
   normal_force: 200 mN

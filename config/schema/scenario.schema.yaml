@@ -25,6 +25,9 @@ $defs:
           radius: {$ref: "#/$defs/quantity"}
           height: {$ref: "#/$defs/quantity"}
           pitch: {$ref: "#/$defs/quantity"}
+          # or, for spherical caps, the clear distance between neighbouring cap bases and
+          # the Ra the caps give (height and pitch follow: roughness.caps_from_ra)
+          edge_spacing: {$ref: "#/$defs/quantity"}
           # synthetic: Ra or Rq; Gaussian (correlation_length) or self-affine (hurst,
           # long_cutoff); the seed of the random generator (same seed, same surface)
           Ra: {$ref: "#/$defs/quantity"}
@@ -134,6 +137,8 @@ properties:
     additionalProperties: false
     properties:
       specific_wear_rate: {$ref: "#/$defs/quantity"}
+      # The value the thesis prints, where the run takes another (stated in the scenario file).
+      printed_specific_wear_rate: {$ref: "#/$defs/quantity"}
       coefficient: {type: number}
   roughness: {$ref: "#/$defs/roughness"}
   counter_roughness: {$ref: "#/$defs/roughness"}

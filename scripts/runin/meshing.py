@@ -2,7 +2,8 @@
 
 2D: the body is a region x in [x_min, x_max], y in [-depth, y_top(x)] (plane strain, or the
 r-z half plane in axisymmetry with the axis at x = 0). 3D: a block x in [x_min, x_max],
-y in [0, y_max], z in [-depth, 0], cut by the symmetry plane y = 0 (and x = 0 when x_min = 0).
+y in [0, y_max], z in [-depth, 0], cut by the symmetry plane y = 0 (and x = 0 when x_min = 0),
+or the whole block y in [-y_max, y_max] (`full`).
 The top is the contact surface, refined to `h_contact` inside the contact zone and graded to
 `h_far` away from it. Lengths in mm. Boundary labels are shared with
 freefem/include/kinematics.idp and kinematics3d.idp.
@@ -43,7 +44,8 @@ class MeshStats:
 @dataclass(frozen=True)
 class BlockMeshSpec:
     """Geometry and sizes of a 3D block mesh (all lengths in mm); the fine zone is the box
-    zone_x x [0, zone_y] x [-zone_depth, 0] under the contact surface."""
+    zone_x x [0, zone_y] x [-zone_depth, 0] under the contact surface ([-zone_y, zone_y]
+    across a full block)."""
 
     x_min: float  # 0: symmetry plane x = 0 (a quarter model); < 0: a half model
     x_max: float
@@ -60,6 +62,16 @@ class BlockMeshSpec:
     # same boundary weight): the streamlines y = const of a wear loop then run along grid
     # lines. The zone starts at x = 0 in a quarter block and is centred on x = 0 in a half one.
     structured_top: bool = False
+    # The whole block, y in [-y_max, y_max], with no symmetry plane (a rough surface has none).
+    full: bool = False
+
+    @property
+    def y_min(self) -> float:
+        return -self.y_max if self.full else 0.0
+
+    @property
+    def zone_y_min(self) -> float:
+        return -self.zone_y if self.full else 0.0
 
 
 def top_points(spec: BodyMeshSpec, profile: Optional[Callable[[np.ndarray], np.ndarray]]):
@@ -162,7 +174,8 @@ def build_block_mesh(path: Path, spec: BlockMeshSpec) -> MeshStats:
         gmsh.option.setNumber("General.Terminal", 0)
         gmsh.model.add("block")
         occ = gmsh.model.occ
-        volume = occ.addBox(spec.x_min, 0.0, -spec.depth, spec.x_max - spec.x_min, spec.y_max, spec.depth)
+        volume = occ.addBox(spec.x_min, spec.y_min, -spec.depth, spec.x_max - spec.x_min, spec.y_max - spec.y_min,
+                            spec.depth)
         volumes = [(3, volume)]
         if spec.structured_top:
             volumes = _grid_zone(spec, volume)
@@ -177,7 +190,7 @@ def build_block_mesh(path: Path, spec: BlockMeshSpec) -> MeshStats:
                 faces["top"].append(tag)
             elif abs(z1 + spec.depth) < tol:
                 faces["bottom"].append(tag)
-            elif abs(y1) < tol:
+            elif not spec.full and abs(y1) < tol:
                 faces["symmetry_y"].append(tag)
             elif spec.x_min == 0.0 and abs(x1) < tol:
                 faces["axis"].append(tag)
@@ -209,7 +222,8 @@ def _grid_zone(spec: BlockMeshSpec, volume: int) -> list[tuple[int, int]]:
     if x_lo != (0.0 if spec.x_min == 0.0 else -x_hi) or not spec.x_min <= x_lo < x_hi <= spec.x_max:
         raise ValueError("a structured top needs its zone at x = 0 (quarter block) or centred on it (half block)")
     occ = gmsh.model.occ
-    zone = occ.addBox(x_lo, 0.0, -spec.zone_depth, x_hi - x_lo, spec.zone_y, spec.zone_depth)
+    zone = occ.addBox(x_lo, spec.zone_y_min, -spec.zone_depth, x_hi - x_lo, spec.zone_y - spec.zone_y_min,
+                      spec.zone_depth)
     pieces, _ = occ.fragment([(3, volume)], [(3, zone)])
     return [piece for piece in pieces if piece[0] == 3]
 

@@ -420,25 +420,33 @@ def fe_rolling_sliding(path, history: pd.DataFrame, summary: dict, title: str) -
     _save(fig, path)
 
 
-def pressure_maps(path, pressure: pd.DataFrame, title: str, most: int = 4, labels: dict | None = None) -> None:
+def pressure_maps(path, pressure: pd.DataFrame, title: str, most: int = 4, labels: dict | None = None,
+                  state: tuple[str, str] = ("revolutions", "revolutions"), motion: str = "rolling",
+                  shared_scale: bool = True) -> None:
     """Contact pressure over the modelled part of the contact at every saved state, or
     the first, middle and last of more than `most` (thesis Fig. 5.11, 5.15), on one colour
-    scale; `labels` (text -> (x, y) [mm]) are written on every map."""
-    states = sorted(pressure["revolutions"].unique())
+    scale (or, not `shared_scale`, each on its own); `labels` (text -> (x, y) [mm]) are
+    written on every map. `state` names the column of the states and its unit; `motion` the
+    direction along x."""
+    key, unit = state
+    states = sorted(pressure[key].unique())
     chosen = states if len(states) <= most else [states[i] for i in sorted({0, len(states) // 2, len(states) - 1})]
     fig, axes = plt.subplots(1, len(chosen), figsize=(3.6 * len(chosen) + 0.8, 3.6), squeeze=False)
     top = pressure["p_MPa"].max()
     for ax, n in zip(axes[0], chosen):
-        frame = pressure[pressure["revolutions"] == n]
-        shown = ax.tricontourf(frame["x_mm"], frame["y_mm"], frame["p_MPa"], levels=np.linspace(0.0, top, 21),
-                               cmap="viridis")
+        frame = pressure[pressure[key] == n]
+        shown = ax.tricontourf(frame["x_mm"], frame["y_mm"], frame["p_MPa"], cmap="viridis",
+                               levels=np.linspace(0.0, top if shared_scale else frame["p_MPa"].max(), 21))
+        if not shared_scale:
+            fig.colorbar(shown, ax=ax, label="contact pressure (MPa)", shrink=0.8)
         ax.set_aspect("equal")
         for text, (x, y) in (labels or {}).items():
             ax.annotate(text, (x, y), xytext=(4, 4), textcoords="offset points", color="white", fontsize=8)
-        ax.set_xlabel("x, rolling direction (mm)")
-        ax.set_title(f"{n:g} revolutions, max {frame['p_MPa'].max():.0f} MPa", fontsize=9)
+        ax.set_xlabel(f"x, {motion} direction (mm)")
+        ax.set_title(f"{n:.4g} {unit}, max {frame['p_MPa'].max():.0f} MPa", fontsize=9)
     axes[0, 0].set_ylabel("y, lateral (mm)")
-    fig.colorbar(shown, ax=list(axes[0]), label="contact pressure (MPa)")
+    if shared_scale:
+        fig.colorbar(shown, ax=list(axes[0]), label="contact pressure (MPa)")
     fig.suptitle(title)
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -527,5 +535,67 @@ def worn_asperities(path, profiles: pd.DataFrame, pitch: float, title: str) -> N
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
     axes[0].set_ylabel("surface height below the fresh summits (um)")
+    fig.suptitle(title)
+    _save(fig, path)
+
+
+def rough_sliding(path, history: pd.DataFrame, summary: dict, title: str) -> None:
+    """The rough pin's wear loop (thesis section 4.3): largest wear depth beside the smooth
+    pin's worn asymptote, Ra of the tip (Fig. 4.17), the largest pressure, the mean pressure
+    on the real contact area and the mean of the asperities' mean pressures (Fig. 4.18), and
+    the asperities in contact and entered so far, vs sliding distance."""
+    s = history["sliding_distance_m"]
+    metrics = summary["metrics"]
+    fig, axes = plt.subplots(2, 2, figsize=(9.0, 6.4))
+    axes[0, 0].plot(s, history["wear_depth_um"], "o-", ms=2.5, lw=1.4, label="largest wear depth, 3D FE compliance")
+    axes[0, 0].plot(s, np.sqrt(metrics["asymptote_coefficient_um2_per_m"] * s), "--", lw=1.2,
+                    label="smooth pin, worn asymptote h^2 = k_D F s / (pi R)")
+    axes[0, 0].set_ylabel("wear depth (um)")
+    axes[0, 1].plot(s, history["Ra_um"], "o-", ms=2.5, lw=1.4, label="Ra of the tip, along x")
+    axes[0, 1].set_ylabel("Ra (um)")
+    axes[1, 0].plot(s, history["max_pressure_MPa"], "o-", ms=2.5, lw=1.4, label="largest nodal pressure")
+    axes[1, 0].plot(s, history["mean_pressure_MPa"], "s-", ms=2.5, lw=1.4, label="mean F / A_real")
+    axes[1, 0].plot(s, history["mean_asperity_pressure_MPa"], "--", lw=1.2, label="mean of the asperities' means")
+    axes[1, 0].set_ylabel("contact pressure (MPa)")
+    axes[1, 0].set_yscale("log")
+    axes[1, 1].plot(s, history["asperities_in_contact"], "o-", ms=2.5, lw=1.4, label="in contact")
+    axes[1, 1].plot(s, history["asperities_entered"], "--", lw=1.2, label="entered so far")
+    axes[1, 1].set_ylabel("asperities")
+    _finish_grid(fig, axes, path, "sliding distance (m)", title, metrics["running_in_end"],
+                 metrics["running_in_criterion"].replace("_", " "), "m")
+
+
+def pin_asperities(path, asperities: pd.DataFrame, summary: dict, title: str, most: int = 9) -> None:
+    """Mean pressure on its real contact area, normal force and wear depth of each of the
+    first `most` asperities to enter the contact vs sliding distance (thesis Fig. 4.16, 4.18,
+    4.22-4.25)."""
+    fig, axes = plt.subplots(1, 3, figsize=(13.5, 4.2))
+    for number in sorted(asperities["asperity"].unique())[:most]:
+        rows = asperities[asperities["asperity"] == number]
+        for ax, column in zip(axes, ("mean_pressure_MPa", "normal_force_N", "wear_depth_um")):
+            ax.plot(rows["sliding_distance_m"], rows[column], "o-", ms=2, lw=1.2, label=f"asperity {number}")
+    for ax, label in zip(axes, ("mean contact pressure of the asperity (MPa)", "normal force on the asperity (N)",
+                                "wear depth of the asperity (um)")):
+        ax.set_xlabel("sliding distance (m)")
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=6, ncol=2)
+    fig.suptitle(title + " (numbered in the order they enter the contact)")
+    _save(fig, path)
+
+
+def pin_profiles(path, profiles: pd.DataFrame, title: str) -> None:
+    """The worn tip's roughness (the sphere removed) along the sliding direction through the
+    apex (y = 0) and across it (x = 0), at every saved state."""
+    fig, axes = plt.subplots(1, 2, figsize=(9.0, 3.6), sharey=True)
+    for ax, (along, across, label) in zip(axes, (("x_mm", "y_mm", "x, sliding direction"), ("y_mm", "x_mm", "y, lateral"))):
+        line = profiles[np.isclose(profiles[across], 0.0)]
+        for distance, frame in line.groupby("sliding_distance_m"):
+            frame = frame.sort_values(along)
+            ax.plot(1e3 * frame[along], frame["z_um"], lw=1.2, label=f"{distance:.4g} m")
+        ax.set_xlabel(f"{label} (um)")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    axes[0].set_ylabel("tip height above the sphere, fresh summit 0 (um)")
     fig.suptitle(title)
     _save(fig, path)

@@ -48,7 +48,7 @@ from .freefem import run as run_freefem
 from .meshing import BlockMeshSpec, build_block_mesh
 from .rolling_sliding import block_edges, control_of, motion_of, radii, write_block
 from .roughness import asperity_heights
-from .wear import Compliance, chained_rows, contact_solve, nodal_pressure
+from .wear import Compliance, asperity_block_tables, chained_rows, contact_solve, nodal_pressure
 
 #: The thesis' asperity numbers (Fig. 5.18-5.21): lattice site (i along x, j along y).
 THESIS_NUMBERS = {(0, 0): 1, (-1, 0): 2, (1, 0): 3, (0, 1): 4, (0, -1): 5}
@@ -412,18 +412,5 @@ def collect(blocks: list[Path], bem_history: pd.DataFrame) -> dict:
     n = history["revolutions"].to_numpy(float)
     for column in ("wear_depth_um", "max_pressure_MPa", "mean_pressure_MPa", "Ra_um"):
         history[f"bem_{column}"] = np.interp(n, bem_history["revolutions"], bem_history[column])
-    asperities, pressures, profiles = [], [], []
-    fresh = pd.read_csv(blocks[0] / "worn.csv")
-    profiles.append(fresh.assign(z_um=fresh["z_um"] + fresh["wear_um"], wear_um=0.0, step=0, block=0, revolutions=0))
-    pressures.append(pd.read_csv(blocks[0] / "pressure_start.csv").assign(step=0, revolutions=0))
-    for k, (block, rows) in enumerate(zip(blocks, histories), start=1):
-        table = pd.read_csv(block / "asperities.csv")
-        asperities.append(table[table["step"].isin(rows["step"])])
-        step, revs = int(rows["step"].iloc[-1]), int(rows["revolutions"].iloc[-1])
-        pressures.append(pd.read_csv(block / "pressure_end.csv").assign(step=step, revolutions=revs))
-        profiles.append(pd.read_csv(block / "worn.csv").assign(step=step, block=k, revolutions=revs))
-    profiles = pd.concat(profiles, ignore_index=True).rename(columns={"xi_mm": "x_mm", "block": "pass"})
-    return {"history": history,
-            "asperities": pd.concat(asperities, ignore_index=True).sort_values(["step", "asperity"], kind="stable"),
-            "pressure": pd.concat(pressures, ignore_index=True)[["step", "revolutions", "x_mm", "y_mm", "p_MPa"]],
-            "profiles": profiles[["step", "pass", "revolutions", "x_mm", "y_mm", "z_um", "wear_um"]]}
+    asperities, pressure, profiles = asperity_block_tables(blocks, histories, "revolutions", int)
+    return {"history": history, "asperities": asperities, "pressure": pressure, "profiles": profiles}

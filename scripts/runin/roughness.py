@@ -121,6 +121,35 @@ def asperity_rows(shape: tuple[int, int], spacing: float, radius: float, height:
     return Surface(asperity_heights(x, y, radius, height, pitch, kind), spacing, spacing)
 
 
+def caps_from_ra(radius: float, edge_spacing: float, Ra: float, samples: int = 240) -> tuple[float, float]:
+    """Height and pitch [mm] of spherical caps of `radius` on a square lattice whose bases lie
+    `edge_spacing` apart (pitch = base width + edge_spacing) with the profile Ra (along x,
+    Surface.ra) of the lattice equal to `Ra` [mm]: the root of Ra(height) on one cell."""
+    from scipy.optimize import brentq
+
+    def pitch_of(height: float) -> float:
+        return 2.0 * np.sqrt(height * (2.0 * radius - height)) + edge_spacing
+
+    def ra_of(height: float) -> float:
+        pitch = pitch_of(height)
+        t = (np.arange(samples) + 0.5) * pitch / samples
+        return asperity_rows_at(t, t, radius, height, pitch).ra("x")
+
+    low, high = 1e-6 * radius, radius
+    if not ra_of(low) < Ra < ra_of(high):
+        raise RoughnessError(f"no cap height of radius {radius!r} mm and edge spacing {edge_spacing!r} mm "
+                             f"gives Ra {Ra!r} mm")
+    height = brentq(lambda h: ra_of(h) - Ra, low, high, xtol=1e-9 * radius)
+    return height, pitch_of(height)
+
+
+def asperity_rows_at(x: np.ndarray, y: np.ndarray, radius: float, height: float, pitch: float,
+                     kind: str = "spherical") -> Surface:
+    """asperity_rows' caps on the grid x (along) by y (across), uniform spacings [mm]."""
+    heights = asperity_heights(x[:, None], y[None, :], radius, height, pitch, kind)
+    return Surface(heights, float(x[1] - x[0]), float(y[1] - y[0]) if len(y) > 1 else float(x[1] - x[0]))
+
+
 def asperity_heights(x, y, radius: float, height: float, pitch: float, kind: str = "spherical") -> np.ndarray:
     """Heights [mm] above the flat base at (x, y) [mm] of asperity_rows' caps (summits at
     x, y = multiples of the pitch; height at a summit, 0 between caps)."""

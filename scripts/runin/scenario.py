@@ -34,12 +34,12 @@ QUANTITY_KINDS = {
     "motion.rolling_distance": "length", "motion.sliding_distance": "length",
     "motion.velocity_1": "velocity", "motion.velocity_2": "velocity", "motion.duration": "time",
     "motion.rotation_time": "time",
-    "wear.specific_wear_rate": "wear_rate", "lubricant.viscosity": "viscosity",
+    "wear.specific_wear_rate": "wear_rate", "wear.printed_specific_wear_rate": "wear_rate", "lubricant.viscosity": "viscosity",
     "lubricant.roelands_reference_pressure": "stress", "lubricant.roelands_limit_viscosity": "viscosity",
     "roughness.Ra": "length", "roughness.summit_radius": "length", "roughness.summit_density": "areal_density",
     "counter_roughness.Ra": "length", "roughness.radius": "length", "roughness.height": "length",
     "roughness.pitch": "length", "roughness.correlation_length": "length", "roughness.Rq": "length",
-    "roughness.long_cutoff": "length", "roughness.spacing": "length",
+    "roughness.long_cutoff": "length", "roughness.spacing": "length", "roughness.edge_spacing": "length",
     "mesh.contact_size": "length", "mesh.far_size": "length", "mesh.zone_half_width": "length",
     "mesh.zone_depth": "length", "output.depth_line": "length",
 }
@@ -359,6 +359,19 @@ def check_roughness(name: str, case: dict, key: str = "roughness") -> None:
     if spec == "none":
         return
     kind = spec["kind"]
+    if kind == "artificial" and "edge_spacing" in spec:  # caps set by their spacing and Ra
+        for part in ("radius", "Ra"):
+            _required(name, case, f"{key}.{part}", "'25 um'")
+        try:
+            derived_caps = [float(v) for v in rough.caps_from_ra(spec["radius"], spec["edge_spacing"], spec["Ra"])]
+        except rough.RoughnessError as error:
+            raise ScenarioError(name, key, spec, str(error)) from None
+        given = [spec.get("height"), spec.get("pitch")]  # a resolved scenario carries both
+        if given != [None, None] and not all(v is not None and math.isclose(v, d, rel_tol=1e-6)
+                                             for v, d in zip(given, derived_caps)):
+            raise ScenarioError(name, f"{key}.edge_spacing", spec["edge_spacing"],
+                                "give edge_spacing and Ra, or height and pitch, not both")
+        spec["height"], spec["pitch"] = derived_caps
     if kind == "artificial":
         for part in ("radius", "height", "pitch"):
             _required(name, case, f"{key}.{part}", "'0.2 mm'")
@@ -468,6 +481,8 @@ def _spherical_asperities_only(name: str, case: dict) -> None:
 def _sliding_defaults(name: str, case: dict, profile: str) -> dict:
     """Defaults of a sliding_wear scenario (an elastic axisymmetric pin on a flat): those of its
     static contact, plus the blocks and the increment control of the wear loop."""
+    if is_rough(case) and case.get("dimension") == "3d":
+        return _rough_sliding_defaults(name, case, profile)
     if case["geometry"]["kind"] != "pin_on_flat" or case.get("dimension") != "axisymmetric":
         raise ScenarioError(name, "dimension", case.get("dimension"),
                             "not implemented in this version: sliding_wear runs an axisymmetric pin_on_flat")
@@ -552,6 +567,65 @@ def _rough_rolling_defaults(name: str, case: dict, derived: dict, sized: dict) -
         size = 2.0 * float(np.median(np.diff(x)))
     if not sized["contact_size"]:
         mesh["contact_size"] = min(mesh["contact_size"], size)
+
+
+def _rough_sliding_defaults(name: str, case: dict, profile: str) -> dict:
+    """Defaults of a rough pin in 3D (runin.rough_sliding_wear): an elastic pin with
+    artificial caps or a synthetic surface on its tip, sliding on a flat of like material.
+    The contact grid's spacing resolves the roughness (artificial: pitch / elements_per_pitch
+    (20, quick 10); synthetic: correlation_length / 8, quick / 4), and the grid spans
+    mesh.zone_half_width (in whole spacings) either side of the apex (artificial: 1.35 pitches, so that the
+    diagonal neighbours of the centre cap lie inside; synthetic: sqrt(2 R 2 Rq), where the
+    pin's curvature lowers the surface by twice its Rq); a full block (no symmetry), about
+    eight zone half widths wide and deep."""
+    if case["geometry"]["kind"] != "pin_on_flat":
+        raise ScenarioError(name, "geometry.kind", case["geometry"]["kind"], "a rough sliding pin is a pin_on_flat")
+    if case["material"].get("yield_stress") is not None:
+        raise ScenarioError(name, "material.yield_stress", case["material"]["yield_stress"],
+                            "the rough pin's wear loop of a plastic body is not implemented in this version")
+    spec = case["roughness"]
+    if spec["kind"] == "artificial" and spec.get("shape", "spherical") != "spherical":
+        raise ScenarioError(name, "roughness.shape", spec.get("shape"), "a rough pin carries spherical caps")
+    if spec["kind"] == "synthetic" and "correlation_length" not in spec:
+        raise ScenarioError(name, "roughness.correlation_length", None, "not implemented in this version: a rough "
+                            "pin's synthetic surface is Gaussian (give its correlation_length, a length)")
+    if spec["kind"] == "file":
+        raise ScenarioError(name, "roughness.kind", "file", "not implemented in this version: a rough pin takes "
+                            "artificial caps or a synthetic surface")
+    R = _required(name, case, "geometry.radius", "'0.794 mm'")
+    F = _required(name, case, "load.normal_force", "'200 mN'")
+    _required(name, case, "motion.sliding_distance", "'20 m'")
+    _wear_rate(name, case)
+    E_star = _contact_modulus(name, case)
+    hz = analytic.hertz_point(F, R, E_star)
+    mesh = case.setdefault("mesh", {})
+    quick = profile == "quick"
+    if spec["kind"] == "artificial":
+        mesh.setdefault("elements_per_pitch", 10 if quick else 20)
+        mesh.setdefault("contact_size", spec["pitch"] / mesh["elements_per_pitch"])
+        half = 1.35 * spec["pitch"]
+    else:
+        mesh.setdefault("contact_size", spec["correlation_length"] / (4.0 if quick else 8.0))  # every sample or every
+        # second (rough_sliding_wear.SAMPLES_PER_CORRELATION)
+        rq = spec.get("Rq", math.sqrt(math.pi / 2.0) * spec.get("Ra", 0.0))
+        half = math.sqrt(4.0 * R * rq)
+    h = mesh["contact_size"]
+    mesh["zone_half_width"] = h * math.ceil(mesh.get("zone_half_width", half) / h - 1e-9)  # whole spacings
+    mesh.setdefault("zone_depth", 4.0 * h)
+    mesh.setdefault("grading", 0.3)
+    geometry = case["geometry"]
+    geometry.setdefault("width", 8.0 * mesh["zone_half_width"])
+    geometry.setdefault("depth", geometry["width"])
+    mesh.setdefault("far_size", geometry["width"] / 4.0)
+    solver = case.setdefault("solver", {})
+    solver.setdefault("wear_blocks", PROFILES[profile]["rolling_sliding_blocks"])
+    solver.setdefault("stability_factor", 0.5)
+    solver.setdefault("wear_step_fraction", PROFILES[profile]["rolling_sliding_increment_fraction"])
+    solver.setdefault("tolerance", 1e-10)
+    solver.setdefault("max_iterations", 60)
+    case.setdefault("output", {}).setdefault("vtk", True)
+    return {"contact_modulus": E_star, "body_modulus": E_star, "hertz_radius": hz.radius,
+            "hertz_max_pressure": hz.max_pressure, "hertz_approach": hz.approach}
 
 
 def _giwm_rolling_defaults(name: str, case: dict, profile: str) -> dict:

@@ -201,3 +201,26 @@ def chained_rows(blocks: list[Path], position: str, size: str) -> tuple[list[pd.
         histories.append(rows)
         previous_end = rows.iloc[-1]
     return histories, pd.DataFrame(remesh, columns=["block", position, "max_pressure_change", change])
+
+
+def asperity_block_tables(blocks: list[Path], histories: list[pd.DataFrame], position: str,
+                          cast=float) -> tuple[pd.DataFrame, pd.DataFrame, pd.DataFrame]:
+    """Of consecutive rough wear blocks (their histories from chained_rows): the asperity rows
+    of the kept increments, the pressure on the fresh body and at every block end, and the
+    worn surface at the same states (`pass` the block), each state tagged with its step and
+    `position` (the history column revolutions or sliding_distance_m, as `cast`)."""
+    fresh = pd.read_csv(blocks[0] / "worn.csv")
+    start = {"step": 0, position: cast(0)}
+    profiles = [fresh.assign(z_um=fresh["z_um"] + fresh["wear_um"], wear_um=0.0, block=0, **start)]
+    pressures = [pd.read_csv(blocks[0] / "pressure_start.csv").assign(**start)]
+    asperities = []
+    for k, (block, rows) in enumerate(zip(blocks, histories), start=1):
+        table = pd.read_csv(block / "asperities.csv")
+        asperities.append(table[table["step"].isin(rows["step"])])
+        state = {"step": int(rows["step"].iloc[-1]), position: cast(rows[position].iloc[-1])}
+        pressures.append(pd.read_csv(block / "pressure_end.csv").assign(**state))
+        profiles.append(pd.read_csv(block / "worn.csv").assign(block=k, **state))
+    profiles = pd.concat(profiles, ignore_index=True).rename(columns={"xi_mm": "x_mm", "block": "pass"})
+    return (pd.concat(asperities, ignore_index=True).sort_values(["step", "asperity"], kind="stable"),
+            pd.concat(pressures, ignore_index=True)[["step", position, "x_mm", "y_mm", "p_MPa"]],
+            profiles[["step", "pass", position, "x_mm", "y_mm", "z_um", "wear_um"]])
