@@ -1,6 +1,7 @@
 # Thesis Fig. 4.6-4.8: the global incremental wear model (eq. 2.7-2.10) of the AISI 52100
 # ball of ch4_pin_aisi52100 (R_P = 5 mm, 15 N, 0.005 m/s, k_D = 2.7e-7 mm^3/(N m)).
 # Assumptions: steel E = 210 GPa, nu = 0.3 for ball and disc; 120 m of sliding.
+# k_D as printed, that of ch4_pin_aisi52100 (mm^3 per N and metre of sliding).
 model: giwm_sliding
 dimension: axisymmetric
 geometry:

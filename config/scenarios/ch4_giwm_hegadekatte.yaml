@@ -2,6 +2,7 @@
 # Si3N4 pin of ch4_pin_hegadekatte (R_P = 0.794 mm, 200 mN, k_D = 13.5e-9 mm^3/(N m)) on a
 # Si3N4 disc, pin wear only, the disc folded into the contact modulus.
 # Assumption: 1000 m of sliding, as ch4_pin_hegadekatte (the thesis does not give it).
+# k_D as printed, that of ch4_pin_hegadekatte (mm^3 per N and metre of sliding).
 model: giwm_sliding
 dimension: axisymmetric
 geometry:

@@ -6,6 +6,8 @@
 # Runs in the sliding wear loop (rules/sliding_wear.smk), which is frictionless: an
 # axisymmetric pin carries no traction in one sliding direction. The friction coefficient
 # acts in the 3D solves of the fresh pin beside it (rule friction_effect, runin.friction).
+# k_D = 13.5e-9 mm^3/(N m) as printed (section 4.2.2; mm^3 per N and metre of sliding):
+# 1.04 um of wear over 1000 m, ten times the elastic approach.
 model: sliding_wear
 dimension: axisymmetric
 geometry:

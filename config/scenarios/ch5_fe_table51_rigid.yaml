@@ -5,6 +5,7 @@
 # Dundurs' beta is 0.26, so mu p would shift the pressure a little, which this model leaves
 # out; on the fresh pin of ch4_pin_hegadekatte, beta = 0.34 and mu = 0.45 raise the largest
 # pressure by 0.8 %, measured. Archard's law does not use mu).
+# k_D = 1e-5 mm^3/(N m) as printed (Table 5.1).
 model: rolling_sliding_wear
 dimension: 3d
 geometry:

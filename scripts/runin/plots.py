@@ -541,9 +541,10 @@ def worn_asperities(path, profiles: pd.DataFrame, pitch: float, title: str) -> N
 
 def rough_sliding(path, history: pd.DataFrame, summary: dict, title: str) -> None:
     """The rough pin's wear loop (thesis section 4.3): largest wear depth beside the smooth
-    pin's worn asymptote, Ra of the tip (Fig. 4.17), the largest pressure, the mean pressure
-    on the real contact area and the mean of the asperities' mean pressures (Fig. 4.18), and
-    the asperities in contact and entered so far, vs sliding distance."""
+    pin's worn asymptote, and the largest wear rate; Ra of the tip (Fig. 4.17); the largest
+    pressure, the mean pressure on the real contact area, the mean of the asperities' mean
+    pressures (Fig. 4.18) and the pressure at the apex; the asperities in contact and entered
+    so far; vs sliding distance."""
     s = history["sliding_distance_m"]
     metrics = summary["metrics"]
     fig, axes = plt.subplots(2, 2, figsize=(9.0, 6.4))
@@ -551,11 +552,16 @@ def rough_sliding(path, history: pd.DataFrame, summary: dict, title: str) -> Non
     axes[0, 0].plot(s, np.sqrt(metrics["asymptote_coefficient_um2_per_m"] * s), "--", lw=1.2,
                     label="smooth pin, worn asymptote h^2 = k_D F s / (pi R)")
     axes[0, 0].set_ylabel("wear depth (um)")
+    rate = axes[0, 0].twinx()
+    rate.plot(s, history["wear_rate_um_per_m"], ":", color="C2", lw=1.2)
+    rate.set_ylabel("largest wear rate (um/m, dotted)")
     axes[0, 1].plot(s, history["Ra_um"], "o-", ms=2.5, lw=1.4, label="Ra of the tip, along x")
     axes[0, 1].set_ylabel("Ra (um)")
     axes[1, 0].plot(s, history["max_pressure_MPa"], "o-", ms=2.5, lw=1.4, label="largest nodal pressure")
     axes[1, 0].plot(s, history["mean_pressure_MPa"], "s-", ms=2.5, lw=1.4, label="mean F / A_real")
     axes[1, 0].plot(s, history["mean_asperity_pressure_MPa"], "--", lw=1.2, label="mean of the asperities' means")
+    axes[1, 0].plot(s, history["centre_pressure_MPa"].where(history["centre_pressure_MPa"] > 0), ":", lw=1.2,
+                    label="at the apex (where in contact)")
     axes[1, 0].set_ylabel("contact pressure (MPa)")
     axes[1, 0].set_yscale("log")
     axes[1, 1].plot(s, history["asperities_in_contact"], "o-", ms=2.5, lw=1.4, label="in contact")

@@ -74,6 +74,10 @@ class Grid:
         return np.tile(self.axis, self.size)
 
     @property
+    def apex(self) -> int:
+        return self.half * self.size + self.half
+
+    @property
     def edge(self) -> np.ndarray:
         i, j = np.divmod(np.arange(self.size**2), self.size)
         return (i == 0) | (j == 0) | (i == self.size - 1) | (j == self.size - 1)
@@ -215,6 +219,7 @@ def run(loop: Loop, comp: Compliance, worn: np.ndarray, s_start: float, s_end: f
                      "wear_depth_um": 1e3 * float(worn.max()), "wear_rate_um_per_m": 1e6 * float(rate.max()),
                      "interference_um": 1e3 * float(contact.approach - gap.min()),
                      "max_pressure_MPa": float(pressure.max()), "mean_pressure_MPa": loop.load / area,
+                     "centre_pressure_MPa": float(pressure[loop.grid.apex]),
                      "mean_asperity_pressure_MPa": float(table["mean_pressure_MPa"].mean()),
                      "contact_area_mm2": area, "contact_radius_mm": radius,
                      "asperities_in_contact": int(len(table)), "asperities_entered": len(numbers),
