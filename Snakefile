@@ -13,6 +13,7 @@ include: "rules/giwm.smk"
 include: "rules/lubricated.smk"
 include: "rules/sliding_wear.smk"
 include: "rules/rolling_sliding.smk"
+include: "rules/rough_sliding.smk"
 include: "rules/rolling.smk"
 include: "rules/checks.smk"
 

@@ -1,6 +1,7 @@
-"""Snakemake job: the rolling-sliding wear loop on Tamaas' boundary elements (runin.bem), the
-FE loop's independent cross-check: bem.csv (history), bem_pressure.csv (maps), timing; for
-a rough ball (runin.rough_rolling_sliding) also bem_asperities.csv."""
+"""Snakemake job: a wear loop on Tamaas' boundary elements (runin.bem), the FE loop's
+independent cross-check: bem.csv (history), bem_pressure.csv (maps), timing; for a rough
+ball (runin.rough_rolling_sliding) or a rough pin (runin.rough_sliding_wear) also
+bem_asperities.csv."""
 import json
 import time
 from pathlib import Path
@@ -11,7 +12,8 @@ from runin import scenario as scn
 name, case, derived = scn.load_resolved(snakemake.input.resolved)
 start = time.perf_counter()
 if scn.is_rough(case):
-    history, asperities, maps = bem.rough_run(case, derived)
+    run = bem.rough_pin_run if case["model"] == "sliding_wear" else bem.rough_run
+    history, asperities, maps = run(case, derived)
     asperities.to_csv(snakemake.output.asperities, index=False)
 else:
     R_x, R_y = rolling_sliding.radii(case)

@@ -3,7 +3,7 @@
 # (Ra 0.340 um).
 # Assumptions: the caps sit on a square lattice with a summit at the apex. The spacing is the
 # clear distance between neighbouring cap bases: read as the distance of their centres, no
-# cap height reaches the printed Ra (touching caps give 0.12 um). The cap height follows from
+# cap height reaches the printed Ra (touching caps give 0.094 um). The cap height follows from
 # the printed Ra (profiles along the sliding direction): 2.10 um, pitch 29.8 um for R_as =
 # 25 um (2.07 um and 42.3 um for 50 um: the two rows of Table 4.1 share the height).
 # 20 m of sliding (not given: the centre cap wears down to its neighbours' level and they

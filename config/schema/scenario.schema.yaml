@@ -198,7 +198,8 @@ properties:
       # revolutions) and the stability factor c of the increment bound.
       wear_blocks: {type: integer, minimum: 1}
       stability_factor: {type: number, exclusiveMinimum: 0}
-      # Rolling-sliding wear loop: the longest increment, as a fraction of the revolutions.
+      # Rolling-sliding wear loops: the longest increment, as a fraction of the revolutions
+      # (the rough pin: of the sliding distance).
       increment_fraction: {type: number, exclusiveMinimum: 0, maximum: 1}
       # Rolling: the counterface advances by this fraction of the contact half width per step.
       rolling_step_fraction: {type: number, exclusiveMinimum: 0}

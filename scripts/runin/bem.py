@@ -1,4 +1,5 @@
-"""Boundary-element cross-check of the rolling-sliding wear loop, with Tamaas.
+"""Boundary-element cross-checks of the wear loops, with Tamaas: rolling-sliding (smooth and
+rough ball) and the rough pin.
 
 The same contact and wear law as runin.rolling_sliding, solved by someone else's code:
 Tamaas (Frerot, Anciaux & Molinari, J. Open Source Softw. 5, 2020; tamaas on PyPI), whose
@@ -142,3 +143,68 @@ def rough_run(case: dict, derived: dict):
                                       "p_MPa": p[upper]}))
     return (pd.concat(histories, ignore_index=True), pd.concat(asperities, ignore_index=True),
             pd.concat(maps, ignore_index=True))
+
+
+def rough_pin_model(case: dict, derived: dict, pad: int = 1):
+    """The rough pin's loop (runin.rough_sliding_wear.Loop) on a grid over the FE grid's
+    extent at the full profile's spacing, whatever the profile (caps: pitch / 20 or finer;
+    a random tip: its samples, correlation_length / 8), and a contact solver on Tamaas'
+    periodic half-space of modulus E* over 2 `pad` times the grid's extent each way (the
+    grid in its middle; outside it the gap stays open: the nearest periodic image of the
+    pin's load lies two grid widths away). A periodic half-space has no absolute
+    approach: the solver's is NaN."""
+    import tamaas as tm
+
+    from . import rough_sliding_wear as rough
+    from .rough_rolling_sliding import Phase
+
+    tm.set_log_level(tm.LogLevel.error)
+    spec, mesh = case["roughness"], case["mesh"]
+    if spec["kind"] == "artificial":
+        h = spec["pitch"] / max(20, mesh["elements_per_pitch"])
+    else:
+        h = spec["correlation_length"] / rough.SAMPLES_PER_CORRELATION
+    h = min(h, mesh["contact_size"])
+    half = int(round(mesh["zone_half_width"] / h))
+    size = 2 * half + 1
+    grid = rough.Grid(h, half, np.full(size * size, h * h))
+    n = 2 * pad * size
+    model = tm.ModelFactory.createModel(tm.model_type.basic_2d, [n * h, n * h], [n, n])
+    model.E, model.nu = derived["contact_modulus"], 0.0  # E* = E / (1 - nu^2) with nu = 0
+    inner = slice(n // 2 - grid.half, n // 2 + grid.half + 1)
+    load = case["load"]["normal_force"]
+
+    def solve(gap: np.ndarray, active) -> Phase:
+        surface = np.full((n, n), -(gap.max() + 1.0))  # far below the pin: open
+        surface[inner, inner] = -gap.reshape(size, size)
+        solver = tm.PolonskyKeerRey(model, surface, 1e-12)
+        solver.solve(load / (n * n * h * h))
+        p = np.asarray(model.traction, dtype=float)[inner, inner].ravel().copy()
+        return Phase(p, p * h * h, p > 0.0, math.nan)
+
+    return rough.loop_of(case, derived, grid), solve
+
+
+def rough_pin_run(case: dict, derived: dict):
+    """The rough pin's wear loop (runin.rough_sliding_wear.run) on Tamaas (rough_pin_model):
+    the same tip, wear law, increment bounds and blocks as the FE loop, interference_um NaN.
+    Returns the history, the asperity rows and the pressure maps (sliding_distance_m, x_mm,
+    y_mm, p_MPa) at the fresh pin and every block end."""
+    from . import rough_sliding_wear as rough
+    from .sliding_wear import block_edges as distances
+
+    loop, solve = rough_pin_model(case, derived)
+    worn, state, edges = np.zeros(loop.grid.size ** 2), rough.initial_state(derived), distances(case)
+    histories, asperities, maps = [], [], []
+    for k in range(1, len(edges)):
+        rows, table, worn, p_start, p_end = rough.run(loop, solve, worn, edges[k - 1], edges[k], state,
+                                                      rough.control_of(case))
+        state.update(step=int(rows["step"].iloc[-1]), sliding_distance_mm=edges[k])
+        histories.append(rows if k == 1 else rows.iloc[1:])
+        asperities.append(table if k == 1 else table[table["step"] > table["step"].min()])
+        for s, p in ((edges[k - 1], p_start), (edges[k], p_end)) if k == 1 else ((edges[k], p_end),):
+            maps.append(pd.DataFrame({"sliding_distance_m": s / 1e3, "x_mm": loop.grid.x, "y_mm": loop.grid.y,
+                                      "p_MPa": p}))
+    return (pd.concat(histories, ignore_index=True), pd.concat(asperities, ignore_index=True),
+            pd.concat(maps, ignore_index=True))
+

@@ -101,3 +101,14 @@ def version() -> str:
         return out.stdout.strip() or "unknown"
     except (OSError, subprocess.SubprocessError):
         return "unknown"
+
+
+def write_height_map(path: Path, heights, x0: float, y0: float, spacing: float) -> None:
+    """A height map [mm] for freefem/include/surfaces.idp (readMap, body kind 4): heights[i, j]
+    at (x0 + i spacing, y0 + j spacing), written x fastest."""
+    import numpy as np
+
+    z = np.asarray(heights, dtype=float)
+    header = f"{z.shape[0]} {z.shape[1]} {float(x0)!r} {float(y0)!r} {float(spacing)!r} {float(spacing)!r}"
+    Path(path).write_text(header + "\n" + "\n".join(repr(float(v)) for v in z.T.ravel()) + "\n")
+

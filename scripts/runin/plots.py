@@ -443,7 +443,7 @@ def pressure_maps(path, pressure: pd.DataFrame, title: str, most: int = 4, label
         for text, (x, y) in (labels or {}).items():
             ax.annotate(text, (x, y), xytext=(4, 4), textcoords="offset points", color="white", fontsize=8)
         ax.set_xlabel(f"x, {motion} direction (mm)")
-        ax.set_title(f"{n:.4g} {unit}, max {frame['p_MPa'].max():.0f} MPa", fontsize=9)
+        ax.set_title(f"{n:g} {unit}, max {frame['p_MPa'].max():.0f} MPa", fontsize=9)
     axes[0, 0].set_ylabel("y, lateral (mm)")
     if shared_scale:
         fig.colorbar(shown, ax=list(axes[0]), label="contact pressure (MPa)")
@@ -549,16 +549,19 @@ def rough_sliding(path, history: pd.DataFrame, summary: dict, title: str) -> Non
     metrics = summary["metrics"]
     fig, axes = plt.subplots(2, 2, figsize=(9.0, 6.4))
     axes[0, 0].plot(s, history["wear_depth_um"], "o-", ms=2.5, lw=1.4, label="largest wear depth, 3D FE compliance")
+    axes[0, 0].plot(s, history["bem_wear_depth_um"], "--", lw=1.2, label="Tamaas BEM")
     axes[0, 0].plot(s, np.sqrt(metrics["asymptote_coefficient_um2_per_m"] * s), "--", lw=1.2,
                     label="smooth pin, worn asymptote h^2 = k_D F s / (pi R)")
     axes[0, 0].set_ylabel("wear depth (um)")
     rate = axes[0, 0].twinx()
     rate.plot(s, history["wear_rate_um_per_m"], ":", color="C2", lw=1.2)
     rate.set_ylabel("largest wear rate (um/m, dotted)")
-    axes[0, 1].plot(s, history["Ra_um"], "o-", ms=2.5, lw=1.4, label="Ra of the tip, along x")
+    axes[0, 1].plot(s, history["Ra_um"], "o-", ms=2.5, lw=1.4, label="Ra of the tip, along x, 3D FE")
+    axes[0, 1].plot(s, history["bem_Ra_um"], "--", lw=1.2, label="Tamaas BEM")
     axes[0, 1].set_ylabel("Ra (um)")
     axes[1, 0].plot(s, history["max_pressure_MPa"], "o-", ms=2.5, lw=1.4, label="largest nodal pressure")
     axes[1, 0].plot(s, history["mean_pressure_MPa"], "s-", ms=2.5, lw=1.4, label="mean F / A_real")
+    axes[1, 0].plot(s, history["bem_mean_pressure_MPa"], "--", lw=1.2, label="mean F / A_real, Tamaas")
     axes[1, 0].plot(s, history["mean_asperity_pressure_MPa"], "--", lw=1.2, label="mean of the asperities' means")
     axes[1, 0].plot(s, history["centre_pressure_MPa"].where(history["centre_pressure_MPa"] > 0), ":", lw=1.2,
                     label="at the apex (where in contact)")
@@ -566,20 +569,26 @@ def rough_sliding(path, history: pd.DataFrame, summary: dict, title: str) -> Non
     axes[1, 0].set_yscale("log")
     axes[1, 1].plot(s, history["asperities_in_contact"], "o-", ms=2.5, lw=1.4, label="in contact")
     axes[1, 1].plot(s, history["asperities_entered"], "--", lw=1.2, label="entered so far")
+    axes[1, 1].plot(s, history["bem_asperities_entered"], ":", lw=1.2, label="entered so far, Tamaas")
     axes[1, 1].set_ylabel("asperities")
     _finish_grid(fig, axes, path, "sliding distance (m)", title, metrics["running_in_end"],
                  metrics["running_in_criterion"].replace("_", " "), "m")
 
 
-def pin_asperities(path, asperities: pd.DataFrame, summary: dict, title: str, most: int = 9) -> None:
+def pin_asperities(path, asperities: pd.DataFrame, bem: pd.DataFrame, title: str, most: int = 9) -> None:
     """Mean pressure on its real contact area, normal force and wear depth of each of the
     first `most` asperities to enter the contact vs sliding distance (thesis Fig. 4.16, 4.18,
-    4.22-4.25)."""
+    4.22-4.25), FE solid, Tamaas dashed (its asperity on the nearest summit)."""
     fig, axes = plt.subplots(1, 3, figsize=(13.5, 4.2))
-    for number in sorted(asperities["asperity"].unique())[:most]:
-        rows = asperities[asperities["asperity"] == number]
-        for ax, column in zip(axes, ("mean_pressure_MPa", "normal_force_N", "wear_depth_um")):
-            ax.plot(rows["sliding_distance_m"], rows[column], "o-", ms=2, lw=1.2, label=f"asperity {number}")
+    summits = bem.groupby("asperity")[["x_mm", "y_mm"]].first()
+    for index, number in enumerate(sorted(asperities["asperity"].unique())[:most]):
+        colour = f"C{index % 10}"
+        fe = asperities[asperities["asperity"] == number]
+        nearest = np.hypot(summits["x_mm"] - fe["x_mm"].iloc[0], summits["y_mm"] - fe["y_mm"].iloc[0]).idxmin()
+        for rows, style, source in ((fe, "o-", "FE"), (bem[bem["asperity"] == nearest], "--", "Tamaas")):
+            for ax, column in zip(axes, ("mean_pressure_MPa", "normal_force_N", "wear_depth_um")):
+                ax.plot(rows["sliding_distance_m"], rows[column], style, color=colour, ms=2, lw=1.2,
+                        label=f"asperity {number}, {source}")
     for ax, label in zip(axes, ("mean contact pressure of the asperity (MPa)", "normal force on the asperity (N)",
                                 "wear depth of the asperity (um)")):
         ax.set_xlabel("sliding distance (m)")

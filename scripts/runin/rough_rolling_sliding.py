@@ -45,6 +45,7 @@ import pandas as pd
 
 from .analytic import hertz_elliptic
 from .freefem import run as run_freefem
+from .freefem import write_height_map
 from .meshing import BlockMeshSpec, build_block_mesh
 from .rolling_sliding import block_edges, control_of, motion_of, radii, write_block
 from .roughness import asperity_heights
@@ -325,9 +326,7 @@ def write_body_map(loop: Loop, worn: np.ndarray, path: Path) -> None:
     rows = np.arange(loop.n_rows)
     a = ix % loop.m
     z = loop.cell_heights[a[:, None], rows[None, :]] - worn[a[:, None], rows[None, :]]  # (x, row)
-    h = nodes.spacing
-    header = f"{ix.size} {rows.size} {float(ix[0] * h)!r} 0.0 {float(h)!r} {float(h)!r}"
-    path.write_text(header + "\n" + "\n".join(repr(float(v)) for v in z.T.ravel()) + "\n")
+    write_height_map(path, z, ix[0] * nodes.spacing, 0.0, nodes.spacing)
 
 
 def solve_block(case: dict, derived: dict, k: int, previous: Path | None, out: Path, log: Path) -> dict:

@@ -19,14 +19,17 @@ slopes, as in a boundary-element model); each increment is an exact contact solv
 the worn pin's contact at every block start (the fields, and a check of the compliance
 solve).
 
-Asperities: every grid node belongs to the summit that steepest ascent on the fresh z
-reaches (the base between caps belongs to none). They are numbered in the order they enter
-the contact, the most loaded first: 1 is the first to touch.
+Asperities: every grid node belongs to the summit that a discrete ascent on the fresh z (to
+the highest of the eight neighbours) reaches; the base between caps belongs to none. They
+are numbered in the order they enter the contact (1 is the first to touch; of those that
+enter at the same increment, the most loaded first).
 
-Increments: ds = min(c / rho, cap delta_0 / (k_D p_max), f S) with rho = k_D pi E* / (2 h)
-the growth rate of the grid's shortest wave (pi E* / (2 h): the half-space pressure per unit
-normal displacement at wavelength 2 h), delta_0 the approach of the fresh contact from its
-first point of contact, and f a fraction of the run S. Units: mm, N, MPa; k_D in mm^2/N.
+Increments: ds = min(c / rho, cap delta_0 / (k_D p_max), f S) with rho = k_D pi E* / (2 h),
+an estimate of the growth rate of the grid's shortest waves (pi E* / (2 h): the half-space
+pressure per unit normal displacement at wavelength 2 h; the checkerboard's wavenumber is
+sqrt 2 larger, which the factor c = 0.5 covers), delta_0 the smooth pin's Hertz approach
+(the same for the FE and the Tamaas loops), and f a fraction of the run S. Units: mm, N, MPa; k_D in
+mm^2/N.
 """
 from __future__ import annotations
 
@@ -41,11 +44,13 @@ import pandas as pd
 
 from .analytic import hertz_point
 from .freefem import run as run_freefem
+from .freefem import write_height_map
 from .meshing import BlockMeshSpec, build_block_mesh
 from .rolling_sliding import write_block
 from .roughness import Surface, asperity_heights, gaussian
 from .sliding_wear import block_edges
-from .wear import Compliance, asperity_block_tables, chained_rows, contact_solve, nodal_pressure
+from .rough_rolling_sliding import Solver, fe_solver
+from .wear import Compliance, asperity_block_tables, chained_rows
 
 
 @dataclass(frozen=True)
@@ -109,8 +114,9 @@ def roughness_map(case: dict, grid: Grid) -> np.ndarray:
 
 
 def summit_labels(z: np.ndarray, base: float | None) -> np.ndarray:
-    """Per node (flat index) the flat index of the summit that steepest ascent over the eight
-    neighbours reaches from it; -1 on the base (z <= base) between caps."""
+    """Per node (flat index) the flat index of the summit that a discrete ascent reaches from
+    it, each move to the highest of the eight neighbours; -1 on the base (z <= base) between
+    caps."""
     n_x, n_y = z.shape
     index = np.arange(z.size).reshape(z.shape)
     padded, padded_index = np.pad(z, 1, constant_values=-np.inf), np.pad(index, 1, constant_values=-1)
@@ -135,8 +141,9 @@ def summit_labels(z: np.ndarray, base: float | None) -> np.ndarray:
 @dataclass
 class Loop:
     """The wear loop's fixed data: grid, roughness z [mm] per node, pin radius R [mm],
-    normal force [N], k_D [mm^2/N], E* [MPa]; built once: the gap before wear, the summit of
-    every node, the base nodes (artificial caps)."""
+    normal force [N], k_D [mm^2/N], E* [MPa], the base height of caps (None: a random tip),
+    the grid rows and columns of Ra (a slice); built once: the gap before wear, the summit of
+    every node, the base nodes."""
 
     grid: Grid
     z: np.ndarray
@@ -145,6 +152,7 @@ class Loop:
     wear_rate: float
     E_star: float
     base: float | None
+    window: slice
 
     def __post_init__(self):
         x, y = self.grid.x, self.grid.y
@@ -161,9 +169,11 @@ class Loop:
                                "than the approach plus their wear (roughness.height)")
 
     def roughness(self, worn: np.ndarray) -> tuple[float, float]:
-        """Ra and Rq [mm] of the worn tip over the grid, profiles along the sliding direction x
-        (the pin's form, the sphere, is not part of z)."""
-        surface = Surface(self.z - worn.reshape(self.z.shape), self.grid.spacing, self.grid.spacing)
+        """Ra and Rq [mm] of the worn tip over `window` of the grid (caps: the two pitches
+        either side of the apex, whole cells; a random tip: the grid), profiles along the
+        sliding direction x (the pin's form, the sphere, is not part of z)."""
+        z = (self.z - worn.reshape(self.z.shape))[self.window, self.window]
+        surface = Surface(z, self.grid.spacing, self.grid.spacing)
         return surface.ra("x"), surface.rq("x")
 
 
@@ -190,12 +200,14 @@ def asperity_table(loop: Loop, numbers: dict, force: np.ndarray, pressure: np.nd
                                           "mean_pressure_MPa", "max_pressure_MPa", "wear_depth_um"])
 
 
-def run(loop: Loop, comp: Compliance, worn: np.ndarray, s_start: float, s_end: float, state: dict,
+def run(loop: Loop, solve: Solver, worn: np.ndarray, s_start: float, s_end: float, state: dict,
         control: tuple[float, float, float]):
-    """Wear increments from sliding distance s_start to s_end [mm]. `state` carries the step,
-    the asperity numbers and the approach delta_0 [mm] of the fresh contact (set at the first
-    call); `control` is (c, cap, f S). Returns the history rows (the first at s_start), the
-    asperity rows, the worn depth per node at s_end and the pressure at s_start and s_end."""
+    """Wear increments from sliding distance s_start to s_end [mm] with the contact solver
+    `solve` (FE compliance: rough_rolling_sliding.fe_solver; Tamaas: runin.bem). `state`
+    carries the step, the asperity numbers and the approach delta_0 [mm] of the cap rule (the
+    smooth pin's Hertz approach, the same for every solver); `control` is (c, cap, f S).
+    Returns the history rows (the first at s_start), the asperity rows, the worn depth per
+    node at s_end and the pressure at s_start and s_end."""
     stability, cap, longest = control
     rho = loop.wear_rate * math.pi * loop.E_star / (2.0 * loop.grid.spacing)
     numbers = {int(k): v for k, v in state["numbers"].items()}
@@ -203,12 +215,9 @@ def run(loop: Loop, comp: Compliance, worn: np.ndarray, s_start: float, s_end: f
     rows, asperities, start_pressure = [], [], None
     while True:
         gap = loop.unworn_gap + worn
-        contact = contact_solve(comp, gap, loop.load, active)
-        active = contact.active
+        contact = solve(gap, active)
+        active, pressure = contact.active, contact.pressure
         loop.check(active)
-        pressure = nodal_pressure(comp, contact.force)
-        if "approach_mm" not in state:
-            state["approach_mm"] = float(contact.approach - gap.min())
         table = asperity_table(loop, numbers, contact.force, pressure, active, worn)
         Ra, Rq = loop.roughness(worn)
         loaded = active & (pressure > 0.0)
@@ -245,12 +254,18 @@ def summit_hertz(case: dict, derived: dict, force: float):
     return hertz_point(force, 1.0 / (1.0 / R + 1.0 / R_as), derived["contact_modulus"])
 
 
+def initial_state(derived: dict) -> dict:
+    """The state of the fresh pin: no step, no sliding, no asperity numbered yet, delta_0 of
+    the cap rule the smooth pin's Hertz approach."""
+    return {"sliding_distance_mm": 0.0, "step": 0, "numbers": {}, "approach_mm": derived["hertz_approach"]}
+
+
 def control_of(case: dict) -> tuple[float, float, float]:
     """(c, cap, f S) of the increments: the stability factor, the wear cap relative to the
     fresh approach, and the longest increment [mm] (a fraction of the run)."""
     solver = case["solver"]
-    fraction = solver["wear_step_fraction"]
-    return solver["stability_factor"], fraction, fraction * case["motion"]["sliding_distance"]
+    return (solver["stability_factor"], solver["wear_step_fraction"],
+            solver["increment_fraction"] * case["motion"]["sliding_distance"])
 
 
 def block_mesh_spec(case: dict) -> BlockMeshSpec:
@@ -277,8 +292,9 @@ def on_grid(comp: Compliance, grid: Grid) -> Compliance:
     which round-off can interleave); refuses DOFs that are not the grid's nodes."""
     i, j = (np.rint(v / grid.spacing).astype(int) + grid.half for v in (comp.x, comp.lateral))
     flat = i * grid.size + j
-    off = max(np.abs(comp.x - grid.x[flat]).max(), np.abs(comp.lateral - grid.y[flat]).max())
-    if comp.x.size != grid.size**2 or off > 1e-6 * grid.spacing or np.unique(flat).size != flat.size:
+    inside = comp.x.size == grid.size**2 and i.min() >= 0 and j.min() >= 0 and max(i.max(), j.max()) < grid.size
+    if not inside or np.unique(flat).size != flat.size or max(
+            np.abs(comp.x - grid.x[flat]).max(), np.abs(comp.lateral - grid.y[flat]).max()) > 1e-6 * grid.spacing:
         raise RuntimeError("the compliance DOFs are not the contact grid's nodes")
     order = np.argsort(flat)
     return Compliance(comp.x[order], comp.lateral[order], comp.y0[order], comp.weight[order],
@@ -286,18 +302,21 @@ def on_grid(comp: Compliance, grid: Grid) -> Compliance:
 
 
 def loop_of(case: dict, derived: dict, grid: Grid) -> Loop:
+    """The scenario's wear loop on `grid` (grid_of)."""
     spec = case["roughness"]
-    base = -spec["height"] + 1e-12 if spec["kind"] == "artificial" else None
+    if spec["kind"] == "artificial":
+        m = int(round(spec["pitch"] / grid.spacing))
+        base, window = -spec["height"] + 1e-12, slice(grid.half - m, grid.half + m)
+    else:
+        base, window = None, slice(None)
     return Loop(grid, roughness_map(case, grid), case["geometry"]["radius"], case["load"]["normal_force"],
-                case["wear"]["specific_wear_rate"], derived["contact_modulus"], base)
+                case["wear"]["specific_wear_rate"], derived["contact_modulus"], base, window)
 
 
-def write_body_map(loop: Loop, worn: np.ndarray, path: Path) -> None:
-    """The worn tip's roughness as FreeFEM's height map (surfaces.idp, body kind 4)."""
-    grid, z = loop.grid, loop.z - worn.reshape(loop.z.shape)
-    start, h = float(grid.axis[0]), float(grid.spacing)
-    header = f"{grid.size} {grid.size} {start!r} {start!r} {h!r} {h!r}"
-    path.write_text(header + "\n" + "\n".join(repr(float(v)) for v in z.T.ravel()) + "\n")
+def write_body_map(grid: Grid, z: np.ndarray, worn: np.ndarray, path: Path) -> None:
+    """The worn tip's roughness (z [mm] on the grid minus the wear) as FreeFEM's height map
+    (surfaces.idp, body kind 4)."""
+    write_height_map(path, z - worn.reshape(z.shape), grid.axis[0], grid.axis[0], grid.spacing)
 
 
 def solve_block(case: dict, derived: dict, k: int, previous: Path | None, out: Path, log: Path) -> dict:
@@ -314,14 +333,14 @@ def solve_block(case: dict, derived: dict, k: int, previous: Path | None, out: P
     stats = build_block_mesh(fe / "mesh.msh", spec)
     meshing = time.perf_counter() - t0
     if previous is None:
-        state, comp = {"sliding_distance_mm": 0.0, "step": 0, "numbers": {}}, None
+        state, comp = initial_state(derived), None
         worn = np.zeros(grid_of(case, None).size ** 2)
     else:
         state = json.loads((previous / "state.json").read_text())
         comp = Compliance(**dict(np.load(out.parent / "block_01" / "fe" / "compliance.npz")))
         worn = np.load(previous / "worn.npy")
-    loop = loop_of(case, derived, grid_of(case, comp))
-    write_body_map(loop, worn, fe / "body.txt")
+    grid = grid_of(case, comp)
+    write_body_map(grid, roughness_map(case, grid), worn, fe / "body.txt")
     R, half = case["geometry"]["radius"], spec.zone_x[1]
     options = {"mesh": fe / "mesh.msh", "out": fe, "mirror": 0, "E": derived["body_modulus"],
                "nu": case["material"]["nu"], "cf": 3, "cfR": R, "cfRy": R, "cfX": 0.0, "body": 4,
@@ -332,20 +351,19 @@ def solve_block(case: dict, derived: dict, k: int, previous: Path | None, out: P
                "compliance": int(previous is None)}
     freefem = run_freefem("compliance3d.edp", options, log)
     if previous is None:
-        comp = on_grid(Compliance.read(fe / "compliance.txt"), grid_of(case, None))
+        comp = on_grid(Compliance.read(fe / "compliance.txt"), grid)
         np.savez(fe / "compliance.npz", x=comp.x, lateral=comp.lateral, y0=comp.y0, weight=comp.weight,
                  matrix=comp.matrix)
         (fe / "compliance.txt").unlink()  # the text form is ten times larger
-        loop = loop_of(case, derived, grid_of(case, comp))
-    rows, asperities, worn_end, p_start, p_end = run(loop, comp, worn, state["sliding_distance_mm"], edges[k],
-                                                     state, control_of(case))
+    loop = loop_of(case, derived, grid_of(case, comp))
+    rows, asperities, worn_end, p_start, p_end = run(loop, fe_solver(comp, loop.load), worn,
+                                                     state["sliding_distance_mm"], edges[k], state, control_of(case))
     asperities.to_csv(out / "asperities.csv", index=False)
     np.save(out / "worn.npy", worn_end)
     _worn_table(loop, worn_end).to_csv(out / "worn.csv", index=False)
     block = write_block(out, k, rows, stats, comp, (p_start, p_end),
                         {"approach_mm": state["approach_mm"], "numbers": state["numbers"],
-                         "compliance_max_pressure_MPa": float(rows["max_pressure_MPa"].iloc[0]),
-                         "worn_volume_mm3": float(worn_end @ comp.weight)})
+                         "compliance_max_pressure_MPa": float(rows["max_pressure_MPa"].iloc[0])})
     (out / "state.json").write_text(json.dumps(block, indent=1))
     return {"freefem": freefem, "meshing": meshing, "wear_update": time.perf_counter() - t_job - meshing - freefem,
             "solves": 1}
@@ -358,11 +376,15 @@ def _worn_table(loop: Loop, worn: np.ndarray) -> pd.DataFrame:
                          "z_um": 1e3 * (loop.z.ravel() - worn), "wear_um": 1e3 * worn})
 
 
-def collect(blocks: list[Path]) -> dict:
-    """history (one row per increment, the fresh pin first), asperities (per asperity in
-    contact, per increment), pressure (the fresh pin and every block end) and profiles (the
-    worn tip at the same states)."""
+def collect(blocks: list[Path], bem_history: pd.DataFrame) -> dict:
+    """history (one row per increment, the fresh pin first, Tamaas' loop beside it at the
+    same sliding distances: bem_*), asperities (per asperity in contact, per increment),
+    pressure (the fresh pin and every block end) and profiles (the worn tip at the same
+    states)."""
     histories, _ = chained_rows(blocks, "sliding_distance_m", "contact_area_mm2")
+    history = pd.concat(histories, ignore_index=True)
+    s = history["sliding_distance_m"].to_numpy(float)
+    for column in ("wear_depth_um", "max_pressure_MPa", "mean_pressure_MPa", "Ra_um", "asperities_entered"):
+        history[f"bem_{column}"] = np.interp(s, bem_history["sliding_distance_m"], bem_history[column])
     asperities, pressure, profiles = asperity_block_tables(blocks, histories, "sliding_distance_m")
-    return {"history": pd.concat(histories, ignore_index=True), "asperities": asperities, "pressure": pressure,
-            "profiles": profiles}
+    return {"history": history, "asperities": asperities, "pressure": pressure, "profiles": profiles}

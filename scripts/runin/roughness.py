@@ -133,7 +133,7 @@ def caps_from_ra(radius: float, edge_spacing: float, Ra: float, samples: int = 2
     def ra_of(height: float) -> float:
         pitch = pitch_of(height)
         t = (np.arange(samples) + 0.5) * pitch / samples
-        return asperity_rows_at(t, t, radius, height, pitch).ra("x")
+        return Surface(asperity_heights(t[:, None], t[None, :], radius, height, pitch), t[1] - t[0], t[1] - t[0]).ra("x")
 
     low, high = 1e-6 * radius, radius
     if not ra_of(low) < Ra < ra_of(high):
@@ -141,13 +141,6 @@ def caps_from_ra(radius: float, edge_spacing: float, Ra: float, samples: int = 2
                              f"gives Ra {Ra!r} mm")
     height = brentq(lambda h: ra_of(h) - Ra, low, high, xtol=1e-9 * radius)
     return height, pitch_of(height)
-
-
-def asperity_rows_at(x: np.ndarray, y: np.ndarray, radius: float, height: float, pitch: float,
-                     kind: str = "spherical") -> Surface:
-    """asperity_rows' caps on the grid x (along) by y (across), uniform spacings [mm]."""
-    heights = asperity_heights(x[:, None], y[None, :], radius, height, pitch, kind)
-    return Surface(heights, float(x[1] - x[0]), float(y[1] - y[0]) if len(y) > 1 else float(x[1] - x[0]))
 
 
 def asperity_heights(x, y, radius: float, height: float, pitch: float, kind: str = "spherical") -> np.ndarray:

@@ -574,10 +574,11 @@ def _rough_sliding_defaults(name: str, case: dict, profile: str) -> dict:
     artificial caps or a synthetic surface on its tip, sliding on a flat of like material.
     The contact grid's spacing resolves the roughness (artificial: pitch / elements_per_pitch
     (20, quick 10); synthetic: correlation_length / 8, quick / 4), and the grid spans
-    mesh.zone_half_width (in whole spacings) either side of the apex (artificial: 1.35 pitches, so that the
-    diagonal neighbours of the centre cap lie inside; synthetic: sqrt(2 R 2 Rq), where the
-    pin's curvature lowers the surface by twice its Rq); a full block (no symmetry), about
-    eight zone half widths wide and deep."""
+    mesh.zone_half_width either side of the apex, in whole spacings (artificial: 1.35
+    pitches, so that the diagonal neighbours of the centre cap lie inside; synthetic:
+    sqrt(2 R 2 Rq), where the pin's curvature lowers the surface by twice its Rq, in whole
+    quick spacings, so that both profiles mesh the same surface); a full block (no symmetry),
+    x and y in [-8, 8] zone half widths, 8 deep."""
     if case["geometry"]["kind"] != "pin_on_flat":
         raise ScenarioError(name, "geometry.kind", case["geometry"]["kind"], "a rough sliding pin is a pin_on_flat")
     if case["material"].get("yield_stress") is not None:
@@ -604,13 +605,20 @@ def _rough_sliding_defaults(name: str, case: dict, profile: str) -> dict:
         mesh.setdefault("elements_per_pitch", 10 if quick else 20)
         mesh.setdefault("contact_size", spec["pitch"] / mesh["elements_per_pitch"])
         half = 1.35 * spec["pitch"]
-    else:
-        mesh.setdefault("contact_size", spec["correlation_length"] / (4.0 if quick else 8.0))  # every sample or every
-        # second (rough_sliding_wear.SAMPLES_PER_CORRELATION)
+        unit = mesh["contact_size"]
+    else:  # every sample of the surface, or every second (rough_sliding_wear.SAMPLES_PER_CORRELATION)
+        sample = spec["correlation_length"] / 8.0
+        mesh.setdefault("contact_size", sample * (2.0 if quick else 1.0))
+        k = round(mesh["contact_size"] / sample)
+        if k < 1 or abs(k * sample - mesh["contact_size"]) > 1e-9 * sample:
+            raise ScenarioError(name, "mesh.contact_size", mesh["contact_size"],
+                                f"expected a multiple of the surface's sample spacing, correlation_length / 8 = {sample!r} mm")
         rq = spec.get("Rq", math.sqrt(math.pi / 2.0) * spec.get("Ra", 0.0))
         half = math.sqrt(4.0 * R * rq)
+        unit = 2.0 * sample  # the zone in whole quick spacings: every profile meshes the same surface
     h = mesh["contact_size"]
-    mesh["zone_half_width"] = h * math.ceil(mesh.get("zone_half_width", half) / h - 1e-9)  # whole spacings
+    zone = unit * math.ceil(mesh.get("zone_half_width", half) / unit - 1e-9)
+    mesh["zone_half_width"] = h * math.ceil(zone / h - 1e-9)  # whole spacings
     mesh.setdefault("zone_depth", 4.0 * h)
     mesh.setdefault("grading", 0.3)
     geometry = case["geometry"]
@@ -621,11 +629,13 @@ def _rough_sliding_defaults(name: str, case: dict, profile: str) -> dict:
     solver.setdefault("wear_blocks", PROFILES[profile]["rolling_sliding_blocks"])
     solver.setdefault("stability_factor", 0.5)
     solver.setdefault("wear_step_fraction", PROFILES[profile]["rolling_sliding_increment_fraction"])
+    solver.setdefault("increment_fraction", PROFILES[profile]["rolling_sliding_increment_fraction"])
     solver.setdefault("tolerance", 1e-10)
     solver.setdefault("max_iterations", 60)
     case.setdefault("output", {}).setdefault("vtk", True)
-    return {"contact_modulus": E_star, "body_modulus": E_star, "hertz_radius": hz.radius,
-            "hertz_max_pressure": hz.max_pressure, "hertz_approach": hz.approach}
+    # the flat block of Young's modulus E* (1 - nu^2) and the pin's nu has the contact modulus E*
+    return {"contact_modulus": E_star, "body_modulus": E_star * (1.0 - case["material"]["nu"] ** 2),
+            "hertz_radius": hz.radius, "hertz_max_pressure": hz.max_pressure, "hertz_approach": hz.approach}
 
 
 def _giwm_rolling_defaults(name: str, case: dict, profile: str) -> dict:
