@@ -169,12 +169,14 @@ def rough_pin_model(case: dict, derived: dict, pad: int = 1):
     size = 2 * half + 1
     grid = rough.Grid(h, half, np.full(size * size, h * h))
     n = 2 * pad * size
-    model = tm.ModelFactory.createModel(tm.model_type.basic_2d, [n * h, n * h], [n, n])
-    model.E, model.nu = derived["contact_modulus"], 0.0  # E* = E / (1 - nu^2) with nu = 0
     inner = slice(n // 2 - grid.half, n // 2 + grid.half + 1)
     load = case["load"]["normal_force"]
 
     def solve(gap: np.ndarray, active) -> Phase:
+        # a fresh model each solve: started from the last solve's state, PolonskyKeerRey can
+        # stall on NaN when new asperities enter (measured on ch4_rough_pin_artificial_r50)
+        model = tm.ModelFactory.createModel(tm.model_type.basic_2d, [n * h, n * h], [n, n])
+        model.E, model.nu = derived["contact_modulus"], 0.0  # E* = E / (1 - nu^2) with nu = 0
         surface = np.full((n, n), -(gap.max() + 1.0))  # far below the pin: open
         surface[inner, inner] = -gap.reshape(size, size)
         solver = tm.PolonskyKeerRey(model, surface, 1e-12)
