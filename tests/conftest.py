@@ -139,11 +139,13 @@ def rough_pin(**overrides) -> dict:
 
 @pytest.fixture(scope="session")
 def rough_pin_results(tmp_path_factory) -> Results:
-    """Both rough pins at the quick profile, the artificial one also with its increment
-    bounds halved, and its fresh summit on a grid of 40 spacings per pitch (1 m, one block)."""
+    """Both rough pins at the quick profile (one block), the artificial one also with its
+    increment bounds halved in two blocks (the state carried from block to block), and its
+    fresh summit on a grid of 40 spacings per pitch (1 m)."""
     folder = tmp_path_factory.mktemp("rough_pins")
     extra = folder / "extra.yaml"
-    halved = rough_pin(**{"solver.stability_factor": 0.25, "solver.wear_step_fraction": 0.02})
+    halved = rough_pin(**{"solver.stability_factor": 0.25, "solver.wear_step_fraction": 0.02,
+                          "solver.increment_fraction": 0.02, "solver.wear_blocks": 2})
     fine = rough_pin(**{"mesh.elements_per_pitch": 40, "mesh.zone_half_width": "12 um",
                         "motion.sliding_distance": "1 m", "solver.wear_blocks": 1})
     extra.write_text(yaml.safe_dump({"scenarios": {"rough_pin_half_steps": halved, "rough_pin_fine_summit": fine}}))

@@ -626,7 +626,7 @@ def _rough_sliding_defaults(name: str, case: dict, profile: str) -> dict:
     geometry.setdefault("depth", geometry["width"])
     mesh.setdefault("far_size", geometry["width"] / 4.0)
     solver = case.setdefault("solver", {})
-    solver.setdefault("wear_blocks", PROFILES[profile]["rolling_sliding_blocks"])
+    solver.setdefault("wear_blocks", 1 if quick else 4)  # a block start's FE solve gives fields only
     solver.setdefault("stability_factor", 0.5)
     solver.setdefault("wear_step_fraction", PROFILES[profile]["rolling_sliding_increment_fraction"])
     solver.setdefault("increment_fraction", PROFILES[profile]["rolling_sliding_increment_fraction"])
