@@ -52,7 +52,7 @@ rule collect_rough_sliding:
         mem_mb=1000,
         runtime=10,
     script:
-        "../scripts/collect_rough_sliding.py"
+        "../scripts/collect_rough_wear.py"
 
 
 rule plot_rough_sliding:

@@ -125,22 +125,33 @@ def rough_run(case: dict, derived: dict):
     from . import rough_rolling_sliding as rough
 
     loop, solve = rough_model(case, derived)
-    nodes = loop.nodes
-    worn = np.zeros((loop.m, loop.n_rows))
-    state = {"step": 0, "sliding_distance_mm": 0.0, "approach_mm": derived["hertz_approach"]}
-    edges = block_edges(case)
+    nodes, upper = loop.nodes, loop.nodes.y >= 0.0
+    carried = {"worn": np.zeros((loop.m, loop.n_rows)),
+               "state": {"step": 0, "sliding_distance_mm": 0.0, "approach_mm": derived["hertz_approach"]}}
+
+    def block(start: int, end: int):
+        state = carried["state"]
+        rows, table, carried["worn"], p_start, p_end = rough.run(loop, solve, carried["worn"], start, end, state,
+                                                                 control_of(case), motion_of(case, derived).period)
+        state.update(step=int(rows["step"].iloc[-1]), sliding_distance_mm=1e3 * float(rows["sliding_distance_m"].iloc[-1]))
+        return rows, table, p_start, p_end
+
+    return _by_blocks(block_edges(case), block, lambda n, p: pd.DataFrame(
+        {"revolutions": n, "x_mm": nodes.x[upper], "y_mm": nodes.y[upper], "p_MPa": p[upper]}))
+
+
+def _by_blocks(edges: list, block, pressure_map):
+    """A Tamaas wear loop run block by block between consecutive `edges`, as the FE blocks
+    are: block(start, end) -> (history rows, asperity rows, pressure at start and end), each
+    later block's first rows dropped (they repeat the previous end); pressure_map(edge, p)
+    -> the map at the start and every block end. Returns the history, asperity rows, maps."""
     histories, asperities, maps = [], [], []
-    upper = nodes.y >= 0.0
     for k in range(1, len(edges)):
-        rows, table, worn, p_start, p_end = rough.run(loop, solve, worn, edges[k - 1], edges[k], state,
-                                                      control_of(case), motion_of(case, derived).period)
-        state["step"] = int(rows["step"].iloc[-1])
-        state["sliding_distance_mm"] = 1e3 * float(rows["sliding_distance_m"].iloc[-1])
-        histories.append(rows if k == 1 else rows.iloc[1:])
-        asperities.append(table if k == 1 else table[table["step"] > table["step"].min()])
-        for n, p in ((edges[k - 1], p_start), (edges[k], p_end)) if k == 1 else ((edges[k], p_end),):
-            maps.append(pd.DataFrame({"revolutions": n, "x_mm": nodes.x[upper], "y_mm": nodes.y[upper],
-                                      "p_MPa": p[upper]}))
+        rows, table, p_start, p_end = block(edges[k - 1], edges[k])
+        first = k == 1
+        histories.append(rows if first else rows.iloc[1:])
+        asperities.append(table if first else table[table["step"] > table["step"].min()])
+        maps += ([pressure_map(edges[0], p_start)] if first else []) + [pressure_map(edges[k], p_end)]
     return (pd.concat(histories, ignore_index=True), pd.concat(asperities, ignore_index=True),
             pd.concat(maps, ignore_index=True))
 
@@ -196,17 +207,13 @@ def rough_pin_run(case: dict, derived: dict):
     from .sliding_wear import block_edges as distances
 
     loop, solve = rough_pin_model(case, derived)
-    worn, state, edges = np.zeros(loop.grid.size ** 2), rough.initial_state(derived), distances(case)
-    histories, asperities, maps = [], [], []
-    for k in range(1, len(edges)):
-        rows, table, worn, p_start, p_end = rough.run(loop, solve, worn, edges[k - 1], edges[k], state,
-                                                      rough.control_of(case))
-        state.update(step=int(rows["step"].iloc[-1]), sliding_distance_mm=edges[k])
-        histories.append(rows if k == 1 else rows.iloc[1:])
-        asperities.append(table if k == 1 else table[table["step"] > table["step"].min()])
-        for s, p in ((edges[k - 1], p_start), (edges[k], p_end)) if k == 1 else ((edges[k], p_end),):
-            maps.append(pd.DataFrame({"sliding_distance_m": s / 1e3, "x_mm": loop.grid.x, "y_mm": loop.grid.y,
-                                      "p_MPa": p}))
-    return (pd.concat(histories, ignore_index=True), pd.concat(asperities, ignore_index=True),
-            pd.concat(maps, ignore_index=True))
+    carried = {"worn": np.zeros(loop.grid.size ** 2), "state": rough.initial_state(derived)}
 
+    def block(start: float, end: float):
+        rows, table, carried["worn"], p_start, p_end = rough.run(loop, solve, carried["worn"], start, end,
+                                                                 carried["state"], rough.control_of(case))
+        carried["state"]["step"] = int(rows["step"].iloc[-1])
+        return rows, table, p_start, p_end
+
+    return _by_blocks(distances(case), block, lambda s, p: pd.DataFrame(
+        {"sliding_distance_m": s / 1e3, "x_mm": loop.grid.x, "y_mm": loop.grid.y, "p_MPa": p}))

@@ -401,6 +401,11 @@ def _cell_table(loop: Loop, worn: np.ndarray) -> pd.DataFrame:
                          "z_um": 1e3 * (loop.cell_heights - worn).ravel(), "wear_um": 1e3 * worn.ravel()})
 
 
+def field_name(k: int, states: list[dict]) -> str:
+    """File name of block k's fields: the worn ball at the block start, phase 0."""
+    return f"block_{k:02d}_rev_{0 if k == 1 else states[k - 2]['revolutions']:06d}.vtu"
+
+
 def collect(blocks: list[Path], bem_history: pd.DataFrame) -> dict:
     """history (one row per increment, the fresh ball first, Tamaas' loop beside it at the
     same revolutions), asperities (per asperity in contact, per increment), pressure (phase

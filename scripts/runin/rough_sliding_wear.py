@@ -36,7 +36,7 @@ from __future__ import annotations
 import json
 import math
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -339,8 +339,8 @@ def solve_block(case: dict, derived: dict, k: int, previous: Path | None, out: P
         state = json.loads((previous / "state.json").read_text())
         comp = Compliance(**dict(np.load(out.parent / "block_01" / "fe" / "compliance.npz")))
         worn = np.load(previous / "worn.npy")
-    grid = grid_of(case, comp)
-    write_body_map(grid, roughness_map(case, grid), worn, fe / "body.txt")
+    loop = loop_of(case, derived, grid_of(case, comp))
+    write_body_map(loop.grid, loop.z, worn, fe / "body.txt")
     R, half = case["geometry"]["radius"], spec.zone_x[1]
     options = {"mesh": fe / "mesh.msh", "out": fe, "mirror": 0, "E": derived["body_modulus"],
                "nu": case["material"]["nu"], "cf": 3, "cfR": R, "cfRy": R, "cfX": 0.0, "body": 4,
@@ -351,11 +351,11 @@ def solve_block(case: dict, derived: dict, k: int, previous: Path | None, out: P
                "compliance": int(previous is None)}
     freefem = run_freefem("compliance3d.edp", options, log)
     if previous is None:
-        comp = on_grid(Compliance.read(fe / "compliance.txt"), grid)
+        comp = on_grid(Compliance.read(fe / "compliance.txt"), loop.grid)
         np.savez(fe / "compliance.npz", x=comp.x, lateral=comp.lateral, y0=comp.y0, weight=comp.weight,
                  matrix=comp.matrix)
         (fe / "compliance.txt").unlink()  # the text form is ten times larger
-    loop = loop_of(case, derived, grid_of(case, comp))
+        loop = replace(loop, grid=grid_of(case, comp))  # the DOFs' boundary weights; the same tip
     rows, asperities, worn_end, p_start, p_end = run(loop, fe_solver(comp, loop.load), worn,
                                                      state["sliding_distance_mm"], edges[k], state, control_of(case))
     asperities.to_csv(out / "asperities.csv", index=False)
@@ -374,6 +374,12 @@ def _worn_table(loop: Loop, worn: np.ndarray) -> pd.DataFrame:
     wear_um."""
     return pd.DataFrame({"x_mm": loop.grid.x, "y_mm": loop.grid.y,
                          "z_um": 1e3 * (loop.z.ravel() - worn), "wear_um": 1e3 * worn})
+
+
+def field_name(k: int, states: list[dict]) -> str:
+    """File name of block k's fields: the worn pin at the block start."""
+    start = 0.0 if k == 1 else states[k - 2]["sliding_distance_mm"] / 1e3
+    return f"block_{k:02d}_s_{start:09.4f}m.vtu"
 
 
 def collect(blocks: list[Path], bem_history: pd.DataFrame) -> dict:

@@ -1,30 +1,32 @@
-"""Snakemake job: history, asperities, pressure, profiles, fields and summary of a rough pin's
-sliding wear scenario from its blocks and the Tamaas cross-check."""
+"""Snakemake job: history, asperities, pressure, profiles, fields and summary of a rough wear
+scenario (a rough rolling-sliding ball, runin.rough_rolling_sliding, or a rough pin,
+runin.rough_sliding_wear) from its blocks and the Tamaas cross-check."""
 import json
 import shutil
 from pathlib import Path
 
 import pandas as pd
 
-from runin import provenance, rough_sliding_wear, summary
+from runin import provenance, rough_rolling_sliding, rough_sliding_wear, summary
 from runin import scenario as scn
 
 name, case, derived = scn.load_resolved(snakemake.input.resolved)
+pin = case["model"] == "sliding_wear"
+loop = rough_sliding_wear if pin else rough_rolling_sliding
+metrics_of = summary.rough_sliding_metrics if pin else summary.rough_rolling_sliding_metrics
 blocks = [Path(p).parent for p in snakemake.input.blocks]
 bem_history, bem_asperities = pd.read_csv(snakemake.input.bem), pd.read_csv(snakemake.input.bem_asperities)
-tables = rough_sliding_wear.collect(blocks, bem_history)
+tables = loop.collect(blocks, bem_history)
 for key in ("history", "asperities", "pressure", "profiles"):
     tables[key].to_csv(snakemake.output[key], index=False)
 states = [json.loads((b / "state.json").read_text()) for b in blocks]
 fields = Path(snakemake.output.fields)
 fields.mkdir(parents=True, exist_ok=True)
-for k, block in enumerate(blocks, start=1):  # the worn pin at each block start
-    start = 0.0 if k == 1 else states[k - 2]["sliding_distance_mm"] / 1e3
-    shutil.copyfile(block / "fe" / "field_0001.vtu", fields / f"block_{k:02d}_s_{start:09.4f}m.vtu")
+for k, block in enumerate(blocks, start=1):  # the worn body at each block start
+    shutil.copyfile(block / "fe" / "field_0001.vtu", fields / loop.field_name(k, states))
 timings = [Path(snakemake.input.resolved).parent / "work" / "timing_resolve.json", Path(snakemake.input.bem_timing)]
 timings += [b / "timing.json" for b in blocks]
-metrics = summary.rough_sliding_metrics(case, derived, tables["history"], tables["asperities"], states, bem_history,
-                                        bem_asperities)
+metrics = metrics_of(case, derived, tables["history"], tables["asperities"], states, bem_history, bem_asperities)
 document = {"scenario": name, "model": case["model"], "metrics": metrics, "reference": case.get("reference", {}),
             "runtime_s": summary.wear_runtime(timings, provenance.process_age(), len(tables["history"]) - 1)}
 Path(snakemake.output.summary).write_text(json.dumps(document, indent=1))
