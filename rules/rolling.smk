@@ -1,4 +1,5 @@
-# Rolling contact: resolve -> roll every pass (one FreeFEM run) -> collect -> plot.
+# Rolling contact (a cylinder in plane strain or a ball in 3D): resolve -> roll every pass
+# (one FreeFEM run) -> collect -> plot.
 
 
 rule solve_rolling:
@@ -15,7 +16,7 @@ rule solve_rolling:
     threads: 1
     resources:
         mem_mb=4000,
-        runtime=120,
+        runtime=240,
     script:
         "../scripts/solve_rolling.py"
 
@@ -30,6 +31,7 @@ rule collect_rolling:
         history=f"{RESULTS}/{{name}}/history.csv",
         profiles=f"{RESULTS}/{{name}}/profiles.csv",
         summary=f"{RESULTS}/{{name}}/summary.json",
+        fields=directory(f"{RESULTS}/{{name}}/fields"),
     wildcard_constraints:
         name=names_of("rolling_contact"),
     threads: 1

@@ -1,5 +1,6 @@
 """Snakemake job: history, residual profiles per pass and summary of a rolling_contact scenario."""
 import json
+import shutil
 from pathlib import Path
 
 from runin import provenance, rolling, summary
@@ -9,6 +10,10 @@ name, case, derived = scn.load_resolved(snakemake.input.resolved)
 history, profiles, per_pass = rolling.collect(case, derived, Path(snakemake.input.run))
 history.to_csv(snakemake.output.history, index=False)
 profiles.to_csv(snakemake.output.profiles, index=False)
+fields = Path(snakemake.output.fields)  # each pass loaded (nearest the track middle) and after lift-off
+fields.mkdir(parents=True, exist_ok=True)
+for vtu in sorted(Path(snakemake.input.run).glob("field_*.vtu")):
+    shutil.copyfile(vtu, fields / vtu.name.replace("field_", "step_"))
 timings = [Path(snakemake.input.resolved).parent / "work" / "timing_resolve.json", snakemake.input.timing]
 document = {"scenario": name, "model": case["model"], "metrics": summary.rolling_metrics(case, derived, per_pass),
             "reference": case.get("reference", {}), "runtime_s": summary.runtime(timings, provenance.process_age())}

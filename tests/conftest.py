@@ -154,6 +154,21 @@ def rough_pin_results(tmp_path_factory) -> Results:
 
 
 @pytest.fixture(scope="session")
+def ball_rough3d_results(tmp_path_factory) -> Results:
+    """ch3_ball_rough3d at 0.05 N and 0.5 N over a 0.08 mm track, two passes, at the quick
+    profile (MUMPS: no test here compares runs to the last bit)."""
+    folder = tmp_path_factory.mktemp("ball_rough3d")
+    extra = folder / "extra.yaml"
+    members = {}
+    for name, force in (("rough3d_light", "0.05 N"), ("rough3d_heavy", "0.5 N")):
+        members[name] = shipped("ch3_ball_rough3d", **{"load.normal_force": force, "load.passes": 2,
+                                                       "motion.rolling_distance": "0.08 mm"})
+        members[name].pop("sweep")
+    extra.write_text(yaml.safe_dump({"scenarios": members}))
+    return _checked_run(folder, list(members), "quick", extra, bitwise=False)
+
+
+@pytest.fixture(scope="session")
 def full_results(tmp_path_factory) -> Results:
     """The validation scenarios at their default (full) resolution."""
     folder = tmp_path_factory.mktemp("full")

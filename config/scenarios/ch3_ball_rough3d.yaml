@@ -1,8 +1,10 @@
 # Thesis section 3.5, Fig. 3.28-3.32: a rigid ball R = 5 mm rolls three passes over a 3D
 # rough aluminium surface, elastic-perfectly plastic, at 0.05, 0.5 and 5 N.
 # Assumptions: a synthetic Gaussian surface of Ra 1 um (Jamari's specimens span 0.7-2 um,
-# section 2.3.4), correlation length 20 um, seed 1; a 0.3 mm track.
-# Not runnable yet: the 3D rolling model is a next step.
+# section 2.3.4), correlation length 20 um, seed 1; a 0.3 mm track. The roughness is a strip
+# along the track, max(2 a, 60 um) to each side of the path, in the gap of a flat block
+# (runin.rolling); elements of 5 um (quick: 10 um). Not in the default run: at full
+# resolution the 5 N member meshes about eight times the quick profile's 34 k DOFs (README).
 model: rolling_contact
 dimension: 3d
 geometry:

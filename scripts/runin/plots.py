@@ -324,12 +324,27 @@ def giwm_sweep(path, histories: list, summaries: list, reference: dict, title: s
 
 
 def rolling(path, profiles: pd.DataFrame, summary: dict, title: str) -> None:
-    """Surface profile in the middle of the track: fresh, loaded (cylinder nearest the
-    middle, dotted) and after each pass; the largest equivalent plastic strain with its
-    increment per pass; Ra of the residual profile and its rms change per pass."""
+    """Surface profile in the middle of the track (3D: along the ball's path y = 0): fresh,
+    loaded (cylinder or ball nearest the middle, dotted) and after each pass; the largest
+    equivalent plastic strain with its increment per pass; Ra of the residual profile and
+    its rms change per pass; 3D: a map of the residual height change after the last pass."""
     metrics = summary["metrics"]
     passes = pd.DataFrame(metrics["passes"])
-    fig, (left, middle, right) = plt.subplots(1, 3, figsize=(14.0, 4.0))
+    strip = "y_mm" in profiles
+    fig, axes = plt.subplots(1, 4 if strip else 3, figsize=(18.5 if strip else 14.0, 4.0))
+    left, middle, right = axes[:3]
+    if strip:
+        last = profiles[(profiles["pass"] == profiles["pass"].max()) & ~profiles["loaded"].astype(bool)]
+        change = last.set_index(["y_mm", "x_mm"])["z_um"] - profiles[profiles["pass"] == 0].set_index(
+            ["y_mm", "x_mm"])["z_um"]
+        grid = change.unstack("x_mm")
+        image = axes[3].pcolormesh(grid.columns, grid.index, grid.to_numpy(), cmap="RdBu_r", shading="nearest",
+                                   vmin=-abs(grid.to_numpy()).max(), vmax=abs(grid.to_numpy()).max())
+        fig.colorbar(image, ax=axes[3], label=f"height change after pass {int(last['pass'].iloc[0])} (um)")
+        axes[3].set_xlabel("x (mm), rolling direction")
+        axes[3].set_ylabel("y (mm)")
+        axes[3].set_aspect("equal")
+        profiles = profiles[profiles["y_mm"] == 0.0]
     fresh = profiles[profiles["pass"] == 0]
     left.plot(fresh["x_mm"], fresh["z_um"], "k--", lw=1.0, label="fresh")
     for number, profile in profiles[profiles["pass"] > 0].groupby("pass"):
@@ -350,6 +365,8 @@ def rolling(path, profiles: pd.DataFrame, summary: dict, title: str) -> None:
     for ax in (left, middle, right):
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
+    if strip:
+        left.set_xlabel("x (mm), path y = 0, middle half of the track")
     fig.suptitle(title)
     _save(fig, path)
 

@@ -9,6 +9,11 @@ state; the plastic state carries over from step to step and from pass to pass. T
 the whole block (no symmetry), its fine zone covers the track. Each pass saves the fields
 (stress, plastic strain) at full load with the cylinder nearest the track middle and after
 lift-off. Units: mm, N/mm, MPa.
+
+In 3D (section 3.5) a rigid ball rolls along x over a whole block (contact3d.edp, the same
+include files), smooth or with a rough strip along the track: a Gaussian height map in the
+gap of the flat block, to first order in the asperity slopes (surfaces.idp, body kind 4).
+Units: mm, N, MPa.
 """
 from __future__ import annotations
 
@@ -19,18 +24,57 @@ import numpy as np
 import pandas as pd
 
 from .freefem import run as run_freefem
-from .histories import read_info, read_surface
-from .meshing import BodyMeshSpec, build_body_mesh
-from .roughness import Surface
+from .freefem import write_height_map
+from .histories import force_column, read_info, read_surface, read_surface_3d
+from .meshing import BlockMeshSpec, BodyMeshSpec, build_block_mesh, build_body_mesh
+from .roughness import Surface, gaussian
 from .scenario import is_rough
 from .static_contact import CONTROL_CODES, Step, body_profile, solver_options, write_program
 
 
+def is_3d(case: dict) -> bool:
+    """A ball rolling over a block in 3D (else a cylinder in plane strain)."""
+    return case.get("dimension") == "3d"
+
+
 def track(case: dict, derived: dict) -> tuple[float, float, float]:
-    """Start and end of the rolled track, centred on the block, and the increment [mm]."""
+    """Start and end of the rolled track, centred on the block, and the increment [mm]
+    (rolling_step_fraction of the contact size; in 3D at least one element)."""
     length = case["motion"]["rolling_distance"]
     step = case["solver"]["rolling_step_fraction"] * derived["contact_size_estimate"]
+    if is_3d(case):
+        step = max(step, case["mesh"]["contact_size"])
     return -0.5 * length, 0.5 * length, step
+
+
+def strip_map(case: dict, derived: dict) -> tuple[np.ndarray, float, float, float]:
+    """The rough strip of a 3D block: heights z[i, j] [mm] at (x0 + i s, y0 + j s) over the
+    fine zone, |x| <= zone_length, |y| <= zone_half_width, the scenario's Gaussian surface
+    drawn from its seed at s = correlation_length / 8 and scaled to its Ra or Rq there, the
+    highest point at 0. A ring one sample wide around it lies 2 Rq below the lowest point:
+    the plain beyond the strip, which the ball does not reach."""
+    spec = case["roughness"]
+    s = spec["correlation_length"] / 8.0
+    n_x = int(round(derived["zone_length"] / s))
+    n_y = int(round(case["mesh"]["zone_half_width"] / s))
+    surface = gaussian((2 * n_x + 1, 2 * n_y + 1), s, spec["correlation_length"], spec["seed"], Ra=spec.get("Ra"),
+                       Rq=spec.get("Rq"))
+    z = surface.heights - surface.heights.max()
+    z = np.pad(z, 1, constant_values=z.min() - 2.0 * float(np.std(z)))
+    return z, -(n_x + 1) * s, -(n_y + 1) * s, s
+
+
+def depth_line_x(case: dict, derived: dict) -> float:
+    """x of the stress-depth line: in 3D over a rough strip, the highest point of the rolling
+    path (y = 0) in the middle half of the track, an asperity's summit; else the middle."""
+    if not (is_3d(case) and is_rough(case)):
+        return 0.0
+    z, x0, y0, s = strip_map(case, derived)
+    x = x0 + s * np.arange(z.shape[0])
+    x_lo, x_hi, _ = track(case, derived)
+    inside = np.abs(x) <= 0.25 * (x_hi - x_lo)
+    row = z[:, int(round(-y0 / s))]
+    return float(x[inside][np.argmax(row[inside])])
 
 
 def program(case: dict, derived: dict) -> list[Step]:
@@ -63,46 +107,99 @@ def mesh_spec(case: dict, derived: dict) -> BodyMeshSpec:
                         grading=mesh["grading"], axis=False)
 
 
+def block_spec(case: dict, derived: dict) -> BlockMeshSpec:
+    """3D: the whole block (a rough strip has no symmetry), its top gridded over the fine
+    zone |x| <= zone_length, |y| <= zone_half_width."""
+    geometry, mesh = case["geometry"], case["mesh"]
+    width, zone = geometry["width"], derived["zone_length"]
+    return BlockMeshSpec(x_min=-width, x_max=width, y_max=width, depth=geometry["depth"], zone_x=(-zone, zone),
+                         zone_y=mesh["zone_half_width"], h_contact=mesh["contact_size"],
+                         h_far=max(mesh["far_size"], mesh["contact_size"]), zone_depth=mesh["zone_depth"],
+                         grading=mesh["grading"], structured_top=True, full=True)
+
+
 def solve(case: dict, derived: dict, workdir: Path, log: Path) -> dict:
     """Mesh and roll every pass in `workdir`; returns the timing record (s)."""
     workdir.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
-    stats = build_body_mesh(workdir / "mesh.msh", mesh_spec(case, derived), body_profile(case, derived))
+    if is_3d(case):
+        stats = build_block_mesh(workdir / "mesh.msh", block_spec(case, derived))
+    else:
+        stats = build_body_mesh(workdir / "mesh.msh", mesh_spec(case, derived), body_profile(case, derived))
     meshing = time.perf_counter() - t0
     steps = program(case, derived)
     write_program(steps, workdir / "program.txt")
     options = solver_options(case, derived, workdir)
-    options.update(mirror=0, cfX=steps[0].x, depthX=0.0, shiftGap=int(not is_rough(case)))
-    freefem = run_freefem("contact2d.edp", options, log)
+    options.update(mirror=0, cfX=steps[0].x, depthX=depth_line_x(case, derived), shiftGap=int(not is_rough(case)))
+    if is_3d(case) and is_rough(case):
+        write_height_map(workdir / "body.txt", *strip_map(case, derived))
+        options.update(body=4, bodyProfile=workdir / "body.txt")
+    freefem = run_freefem("contact3d.edp" if is_3d(case) else "contact2d.edp", options, log)
     return {"meshing": meshing, "freefem": freefem, "solves": 1, "rolling_steps": len(steps),
             "mesh_triangles": stats.triangles, "mesh_min_quality": stats.min_quality}
+
+
+def track_surface(case: dict, derived: dict, path: Path) -> pd.DataFrame:
+    """Surface nodes of one step over the middle half of the track: x_mm (3D also y_mm, over
+    the fine zone's strip), the fresh height z0_um and the current height z_um."""
+    x0, x1, _ = track(case, derived)
+    if is_3d(case):
+        nodes = read_surface_3d(path)
+        nodes = nodes[nodes["y_mm"].abs() <= case["mesh"]["zone_half_width"] * (1 + 1e-9)]
+        frame = pd.DataFrame({"x_mm": nodes["x_mm"].round(12), "y_mm": nodes["y_mm"].round(12),  # mesh round-off
+                              "z0_um": 1e3 * nodes["z0_mm"],
+                              "z_um": 1e3 * (nodes["z0_mm"] + nodes["uz_mm"])}).sort_values(["y_mm", "x_mm"])
+    else:
+        nodes = read_surface(path)
+        frame = pd.DataFrame({"x_mm": nodes["x_mm"], "z0_um": 1e3 * nodes["y0_mm"],
+                              "z_um": 1e3 * (nodes["y0_mm"] + nodes["uy_mm"])})
+    inside = (frame["x_mm"] >= x0 + 0.25 * (x1 - x0)) & (frame["x_mm"] <= x1 - 0.25 * (x1 - x0))
+    return frame[inside].reset_index(drop=True)
+
+
+def highest_summits(nodes: pd.DataFrame, h: float, count: int = 5) -> np.ndarray:
+    """Indices (rows of `nodes`, a 3D strip on its grid of spacing h [mm]) of the `count`
+    highest fresh local maxima: nodes above their eight grid neighbours."""
+    x, y = nodes["x_mm"].to_numpy(), nodes["y_mm"].to_numpy()
+    i, j = np.rint((x - x.min()) / h).astype(int), np.rint((y - y.min()) / h).astype(int)
+    grid = np.full((i.max() + 1, j.max() + 1), -np.inf)
+    grid[i, j] = nodes["z0_um"].to_numpy()
+    padded = np.pad(grid, 1, constant_values=np.inf)  # no summit on the edge of the strip
+    top = np.ones(grid.shape, dtype=bool)
+    for di in (-1, 0, 1):
+        for dj in (-1, 0, 1):
+            if di or dj:
+                top &= grid > padded[1 + di:1 + di + grid.shape[0], 1 + dj:1 + dj + grid.shape[1]]
+    summits = np.flatnonzero(top[i, j])
+    return summits[np.argsort(-nodes["z0_um"].to_numpy()[summits])][:count]
 
 
 def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
     """history (one row per step, row 0 the fresh block), profiles of the middle half of the
     track (the fresh surface as pass 0, then per pass loaded with the cylinder nearest the
-    middle and after lift-off) and the per-pass metrics: residual depth and profile change
-    (rms, both against the fresh surface and the previous pass), Ra of the residual profile,
-    plastic strain and its increment."""
+    middle and after lift-off; 3D: the strip, with y_mm) and the per-pass metrics: residual
+    depth and profile change (rms, both against the fresh surface and the previous pass; 3D:
+    over the rolled band |y| <= a), Ra of the residual profile (3D: along the path y = 0),
+    plastic strain and its increment; over a rough strip also the lowering of its five
+    highest summits in the band beyond the band's mean sinking."""
     steps = pd.read_csv(run_dir / "steps.tsv", sep="\t")
     history = pd.DataFrame({
         "step": steps["step"], "pass": steps["cycle"], "counterface_x_mm": steps["counterface_x_mm"],
-        "normal_force_N_per_mm": steps["force"], "interference_um": 1e3 * steps["delta_mm"],
+        force_column(case["dimension"]): steps["force"], "interference_um": 1e3 * steps["delta_mm"],
         "max_pressure_MPa": steps["max_pressure_MPa"], "max_von_mises_MPa": steps["max_von_mises_MPa"],
         "max_equivalent_plastic_strain": steps["max_eq_plastic_strain"], "loaded": steps["control"] != 2,
     })
     first = {column: 0.0 for column in history.columns}
     first.update(step=0, **{"pass": 0, "loaded": False, "counterface_x_mm": float(steps["counterface_x_mm"].iloc[0])})
     history = pd.concat([pd.DataFrame([first]), history], ignore_index=True)
-    x0, x1, _ = track(case, derived)
-    middle = (x0 + 0.25 * (x1 - x0), x1 - 0.25 * (x1 - x0))
-    def middle_profile(step: int) -> tuple[pd.DataFrame, np.ndarray, np.ndarray]:
-        surface = read_surface(run_dir / f"surface_{step:04d}.txt")
-        inside = surface[(surface["x_mm"] >= middle[0]) & (surface["x_mm"] <= middle[1])]
-        return inside, 1e3 * inside["y0_mm"].to_numpy(), 1e3 * (inside["y0_mm"] + inside["uy_mm"]).to_numpy()
+    # 3D: the metrics cover the rolled band |y| <= a (the Hertz radius) of the strip.
+    band = min(derived["contact_size_estimate"], case["mesh"]["zone_half_width"]) if is_3d(case) else None
 
     def ra(x: np.ndarray, z: np.ndarray) -> float:
         return Surface(np.interp(np.linspace(x[0], x[-1], 2 * len(x)), x, z)[:, None], 1.0, 1.0).ra("x")
+
+    def path(nodes: pd.DataFrame) -> pd.DataFrame:  # the line y = 0 the ball rolls along
+        return nodes[nodes["y_mm"] == 0.0] if is_3d(case) else nodes
 
     # The loaded step each pass saved (the cylinder nearest the middle), from the load program.
     loaded_steps = [number for number, step in enumerate(program(case, derived), start=1)
@@ -111,19 +208,29 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
     fresh = None
     profiles, per_pass = [], []
     for (_, row), loaded in zip(lift_offs.iterrows(), loaded_steps):
-        _, _, z_loaded = middle_profile(loaded)
-        inside, initial, z = middle_profile(int(row["step"]))
+        nodes = track_surface(case, derived, run_dir / f"surface_{int(row['step']):04d}.txt")
         if fresh is None:  # the undeformed heights of the surface nodes
-            x, fresh, previous = inside["x_mm"].to_numpy(), initial, initial
-            profiles.append(pd.DataFrame({"step": 0, "pass": 0, "loaded": False, "x_mm": x, "z_um": fresh}))
+            fresh = previous = nodes["z0_um"].to_numpy()
+            rolled = (nodes["y_mm"].abs() <= band * (1 + 1e-9)).to_numpy() if is_3d(case) else np.ones(len(fresh), bool)
+            summits = highest_summits(nodes[rolled], case["mesh"]["contact_size"]) if is_3d(case) and is_rough(case) else []
+            summits = summits if len(summits) else None  # none in a band too narrow for a grid summit
+            line = path(nodes)
+            profiles.append(nodes.drop(columns=["z0_um", "z_um"]).assign(step=0, **{"pass": 0}, loaded=False,
+                                                                          z_um=fresh))
+        z = nodes["z_um"].to_numpy()
+        z_loaded = track_surface(case, derived, run_dir / f"surface_{loaded:04d}.txt")["z_um"].to_numpy()
         for step, heights, state in ((loaded, z_loaded, True), (int(row["step"]), z, False)):
-            profiles.append(pd.DataFrame({"step": step, "pass": int(row["cycle"]), "loaded": state, "x_mm": x,
-                                          "z_um": heights}))
-        per_pass.append({"pass": int(row["cycle"]), "residual_depth_um": float(np.mean(fresh - z)),
-                         "max_equivalent_plastic_strain": float(row["max_eq_plastic_strain"]),
-                         "profile_change_rms_um": float(np.sqrt(np.mean((z - previous) ** 2))),
-                         "profile_change_from_fresh_rms_um": float(np.sqrt(np.mean((z - fresh) ** 2))),
-                         "Ra_um": ra(x, z)})
+            profiles.append(nodes.drop(columns=["z0_um", "z_um"]).assign(step=step, **{"pass": int(row["cycle"])},
+                                                                          loaded=state, z_um=heights))
+        sinking = fresh[rolled] - z[rolled]
+        record = {"pass": int(row["cycle"]), "residual_depth_um": float(np.mean(sinking)),
+                  "max_equivalent_plastic_strain": float(row["max_eq_plastic_strain"]),
+                  "profile_change_rms_um": float(np.sqrt(np.mean((z - previous)[rolled] ** 2))),
+                  "profile_change_from_fresh_rms_um": float(np.sqrt(np.mean((z - fresh)[rolled] ** 2))),
+                  "Ra_um": ra(line["x_mm"].to_numpy(), z[line.index])}
+        if summits is not None:  # the highest summits lowered beyond the track's mean sinking
+            record["summit_lowering_um"] = float(np.mean(sinking[summits]) - np.mean(sinking))
+        per_pass.append(record)
         previous = z
     table = pd.DataFrame(per_pass)
     table["plastic_strain_increment"] = table["max_equivalent_plastic_strain"].diff().fillna(
@@ -134,5 +241,12 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
                                             np.nan)
     history.loc[history["step"] == 0, "residual_depth_um"] = 0.0
     info = read_info(run_dir)
-    return history.drop(columns="loaded"), pd.concat(profiles, ignore_index=True), {
-        "passes": table.to_dict(orient="records"), "fresh_Ra_um": ra(x, fresh), "dofs": info["ndof"]}
+    extra = {}
+    if summits is not None:
+        extra["summits"] = {"x_mm": nodes[rolled]["x_mm"].to_numpy()[summits].tolist(),
+                            "y_mm": nodes[rolled]["y_mm"].to_numpy()[summits].tolist(),
+                            "fresh_height_um": fresh[rolled][summits].tolist(), "band_half_width_mm": band}
+    columns = ["step", "pass", "loaded", "x_mm"] + (["y_mm"] if is_3d(case) else []) + ["z_um"]
+    return history.drop(columns="loaded"), pd.concat(profiles, ignore_index=True)[columns], {
+        "passes": table.to_dict(orient="records"), "fresh_Ra_um": ra(line["x_mm"].to_numpy(), fresh[line.index]),
+        "dofs": info["ndof"], **extra}

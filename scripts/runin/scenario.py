@@ -504,11 +504,14 @@ def _rolling_defaults(name: str, case: dict, profile: str) -> dict:
     block in plane strain): those of its static contact, plus the track and its increment,
     and for a rough block its profile (derived body_profile, summits at height 0) with an
     element size that resolves the contact of one asperity."""
+    if case.get("counterface", "rigid") != "rigid":
+        raise ScenarioError(name, "counterface", case["counterface"], "rolling_contact rolls a rigid cylinder or ball")
+    if case.get("dimension") == "3d" and case["geometry"]["kind"] == "sphere_on_flat":
+        return _rolling3d_defaults(name, case, profile)
     if case.get("dimension") != "plane_strain" or case["geometry"]["kind"] != "cylinder_on_flat":
         raise ScenarioError(name, "dimension", case.get("dimension"),
-                            "not implemented in this version: rolling_contact rolls a cylinder_on_flat in plane_strain")
-    if case.get("counterface", "rigid") != "rigid":
-        raise ScenarioError(name, "counterface", case["counterface"], "rolling_contact rolls a rigid cylinder")
+                            "not implemented in this version: rolling_contact rolls a cylinder_on_flat in plane_strain "
+                            "or a sphere_on_flat in 3d")
     rough = case.get("roughness", "none")
     if rough != "none" and "body_profile" in case["geometry"]:
         raise ScenarioError(name, "roughness", rough, "give roughness or geometry.body_profile, not both")
@@ -523,6 +526,57 @@ def _rolling_defaults(name: str, case: dict, profile: str) -> dict:
     case["solver"].setdefault("rolling_step_fraction", PROFILES[profile]["rolling_step_fraction"])
     if rough != "none":
         _rough_rolling_defaults(name, case, derived, sized)
+    return derived
+
+
+def _rolling3d_defaults(name: str, case: dict, profile: str) -> dict:
+    """Defaults of a rigid ball rolling over a smooth or rough elastic-plastic block in 3D
+    (runin.rolling): the ball's Hertz contact (radius a), a whole block with a gridded fine
+    zone over the track and the rough strip beside it, and the rolling step. A rough block
+    carries a synthetic Gaussian surface, drawn at correlation_length / 8 over the strip
+    (runin.rolling.strip_map): elements of two samples (quick: four), a strip of half width
+    max(2 a, 3 correlation lengths), a zone 4 elements deep graded at 0.3. Smooth: the
+    static contact's elements per contact over 1.5 a. The block reaches 20 a (at least 4
+    strip half widths) beyond the zone on every side, as deep. Rolling step:
+    rolling_step_fraction a, at least one element. Ramps of 4 load steps (quick 2)."""
+    spec = case.get("roughness", "none")
+    if is_rough(case) and (spec["kind"] != "synthetic" or "correlation_length" not in spec):
+        raise ScenarioError(name, "roughness", spec, "not implemented in this version: a 3D rolling block carries a "
+                            "synthetic Gaussian surface (kind synthetic with a correlation_length)")
+    distance = _required(name, case, "motion.rolling_distance", "'0.3 mm'")
+    given = set(case.get("mesh", {})) | {f"geometry.{key}" for key in case["geometry"]}
+    solver = case.setdefault("solver", {})
+    solver.setdefault("load_steps", 2 if profile == "quick" else 4)
+    derived = _static_defaults(name, case, profile)
+    a, mesh, geometry = derived["contact_size_estimate"], case["mesh"], case["geometry"]
+    if is_rough(case):
+        sample = spec["correlation_length"] / 8.0
+        unit = 4.0 * sample  # the quick element: both profiles mesh and draw the same strip
+        if "contact_size" not in given:
+            mesh["contact_size"] = sample * (4.0 if profile == "quick" else 2.0)
+        strip = max(2.0 * a, 3.0 * spec["correlation_length"])
+    else:
+        unit, strip = mesh["contact_size"], 1.5 * a
+    h = mesh["contact_size"]
+    if "zone_half_width" not in given:
+        mesh["zone_half_width"] = unit * math.ceil(strip / unit - 1e-9)
+    w = mesh["zone_half_width"]
+    derived["zone_length"] = unit * math.ceil((0.5 * distance + w) / unit - 1e-9)  # the zone's half length
+    if "zone_depth" not in given:
+        mesh["zone_depth"] = 4.0 * h
+    if "grading" not in given:
+        mesh["grading"] = 0.3
+    margin = max(20.0 * a, 4.0 * w)
+    for key in ("width", "depth"):  # the block's half extent along x and y, and its depth
+        if f"geometry.{key}" not in given:
+            geometry[key] = derived["zone_length"] + margin
+    if geometry["width"] < derived["zone_length"] + 4.0 * a:
+        raise ScenarioError(name, "geometry.width", geometry["width"], f"expected a block reaching 4 contact radii "
+                            f"beyond the fine zone ({derived['zone_length'] + 4.0 * a:.4g} mm from the track middle)")
+    if "far_size" not in given:
+        mesh["far_size"] = geometry["width"] / 4.0
+    solver.setdefault("rolling_step_fraction", PROFILES[profile]["rolling_step_fraction"])
+    case["output"]["depth_line"] = min(4.0 * a, 0.9 * geometry["depth"])
     return derived
 
 
@@ -865,6 +919,7 @@ DERIVED_KINDS = {
     "contact_modulus": "stress", "body_modulus": "stress", "hertz_half_width": "length",
     "hertz_radius": "length", "hertz_approach": "length", "hertz_max_pressure": "stress",
     "critical_interference": "length", "critical_half_width": "length", "contact_size_estimate": "length",
+    "zone_length": "length",
     "reduced_radius": "length", "composite_rq": "length", "hertz_semi_axis_x": "length",
     "hertz_semi_axis_y": "length", "slip": "dimensionless",
 }

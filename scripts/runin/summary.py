@@ -110,6 +110,8 @@ def rolling_metrics(case: dict, derived: dict, per_pass: dict, ratio: float = 0.
                "running_in": verdicts, "running_in_criterion": "plastic_strain_increment",
                "running_in_end": verdicts["plastic_strain_increment"], "running_in_unit": "passes",
                "running_in_ratio": ratio}
+    if "summits" in per_pass:  # a rough 3D strip: its highest summits in the rolled band
+        metrics["summits"] = per_pass["summits"]
     Y = case["material"].get("yield_stress")
     if Y is not None and "hertz_max_pressure" in derived:
         metrics["hertz_max_pressure_to_k"] = derived["hertz_max_pressure"] / (Y / math.sqrt(3.0))

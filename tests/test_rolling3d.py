@@ -1,0 +1,62 @@
+"""A rigid ball rolling over a rough elastic-plastic strip in 3D (runin.rolling, 3D branch;
+ch3_ball_rough3d): the strip's surface, and a small real run through the workflow at the
+quick profile, at 0.05 N and 0.5 N over a 0.08 mm track, two passes (ball_rough3d_results)."""
+import numpy as np
+import pandas as pd
+import pytest
+
+from conftest import shipped
+from runin import rolling
+from runin import scenario as scn
+
+
+def _rough3d(force: str, profile: str = "quick"):
+    raw = shipped("ch3_ball_rough3d", **{"load.normal_force": force})
+    raw.pop("sweep")
+    return scn.resolve("rough3d", raw, profile)
+
+
+def test_the_strip_is_the_seeded_surface_at_its_ra_and_both_profiles_draw_the_same_one():
+    case, derived = _rough3d("0.5 N")
+    z, x0, y0, s = rolling.strip_map(case, derived)
+    inner = z[1:-1, 1:-1]
+    assert s == pytest.approx(0.020 / 8) and inner.max() == 0.0
+    assert np.mean(np.abs(inner - inner.mean())) == pytest.approx(1e-3, rel=0.02)
+    assert x0 == pytest.approx(-derived["zone_length"] - s) and y0 == pytest.approx(-case["mesh"]["zone_half_width"] - s)
+    assert z[0].max() < inner.min() and z[:, -1].max() < inner.min()
+    full_case, full_derived = _rough3d("0.5 N", "full")
+    assert np.array_equal(rolling.strip_map(full_case, full_derived)[0], z)
+    assert case["mesh"]["contact_size"] == pytest.approx(2 * full_case["mesh"]["contact_size"])
+    assert case["mesh"]["zone_half_width"] == pytest.approx(max(2 * derived["hertz_radius"], 0.060))
+
+
+def test_the_ball_rolls_at_the_prescribed_force_and_keeps_its_plastic_strain(ball_rough3d_results):
+    for name, force in (("rough3d_light", 0.05), ("rough3d_heavy", 0.5)):
+        history = pd.read_csv(ball_rough3d_results.path(name, "history.csv"))
+        rolled = history[(history["step"] > 0) & history["residual_depth_um"].isna()]
+        full = rolled[np.isclose(rolled["normal_force_N"], force, rtol=1e-6)]
+        assert len(full) >= 12 and np.abs(full["normal_force_N"] / force - 1).max() < 1e-8
+        passes = pd.DataFrame(ball_rough3d_results.metrics(name)["passes"])
+        assert (np.diff(passes["max_equivalent_plastic_strain"]) >= 0).all()
+        profiles = pd.read_csv(ball_rough3d_results.path(name, "profiles.csv"))
+        assert {"x_mm", "y_mm", "z_um"} <= set(profiles.columns) and set(profiles["pass"]) == {0, 1, 2}
+        assert sorted(p.name for p in ball_rough3d_results.path(name, "fields").glob("step_*.vtu"))
+        assert ball_rough3d_results.path(name, "rolling.png").exists()
+
+
+def test_the_light_ball_leaves_the_strip_as_it_was_and_the_heavy_one_flattens_its_summits(ball_rough3d_results):
+    """The thesis' trend of Fig. 3.30-3.32 (0.05 N: no visible change; 5 N: the highest
+    asperities flatten, mostly in pass 1), here between 0.05 N and 0.5 N on a short track:
+    the light ball's change is under a quarter of the heavy one's (measured: 18 %; the
+    thesis' 5 % holds between 0.05 N and 5 N, whose run takes 15 min at the quick profile:
+    README), the heavy ball's highest summits sink more than three times as far as its
+    track, Ra falls, and pass 1 holds over 70 % of the change."""
+    light = pd.DataFrame(ball_rough3d_results.metrics("rough3d_light")["passes"])
+    heavy_metrics = ball_rough3d_results.metrics("rough3d_heavy")
+    heavy = pd.DataFrame(heavy_metrics["passes"])
+    change = "profile_change_from_fresh_rms_um"
+    assert light[change].iloc[-1] < 0.25 * heavy[change].iloc[-1]
+    assert len(heavy_metrics["summits"]["x_mm"]) >= 1
+    assert (heavy["summit_lowering_um"] > 3 * heavy["residual_depth_um"]).all()
+    assert heavy["Ra_um"].iloc[-1] < 0.98 * heavy_metrics["fresh_Ra_um"]
+    assert heavy["profile_change_rms_um"].iloc[0] > 0.7 * heavy["profile_change_rms_um"].sum()
