@@ -80,8 +80,11 @@ CODE = sorted(str(p) for p in [*(ROOT / "scripts" / "runin").glob("*.py"), *(ROO
 def family(name):
     """A scenario's family of rules: its model, or rough_<model> for a rolling_sliding_wear
     or sliding_wear case with a rough worn body (runin.rough_rolling_sliding,
-    runin.rough_sliding_wear)."""
+    runin.rough_sliding_wear), or rolling_contact for a ball rolling with slip on a worn
+    plastic flat (runin.rolling with wear)."""
     model = case(name)["model"]
+    if model == "rolling_sliding_wear" and case(name)["geometry"]["kind"] == "sphere_on_flat":
+        return "rolling_contact"  # a ball on a worn plastic flat: the 3D rolling model with wear
     if model in ("rolling_sliding_wear", "sliding_wear") and scn.is_rough(case(name)):
         return f"rough_{model}"
     return model

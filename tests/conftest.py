@@ -153,10 +153,17 @@ def rough_pin_results(tmp_path_factory) -> Results:
                                  "rough_pin_fine_summit"], "quick", extra, bitwise=False)
 
 
+#: ch5_jamari_rolling_sliding shortened for the tests: three revolutions over a 0.06 mm track,
+#: with a k_D a thousand times the assumed one, so that the wear is well above round-off.
+JAMARI_SMALL = {"motion.revolutions": 3, "motion.rolling_distance": "0.06 mm",
+                "wear.specific_wear_rate": "1e-3 mm^3/(N*m)"}
+
+
 @pytest.fixture(scope="session")
 def ball_rough3d_results(tmp_path_factory) -> Results:
-    """ch3_ball_rough3d at 0.05 N and 0.5 N over a 0.08 mm track, two passes, at the quick
-    profile (MUMPS: no test here compares runs to the last bit)."""
+    """ch3_ball_rough3d at 0.05 N and 0.5 N over a 0.08 mm track, two passes, and
+    ch5_jamari_rolling_sliding as JAMARI_SMALL, at the quick profile (MUMPS: no test here
+    compares runs to the last bit)."""
     folder = tmp_path_factory.mktemp("ball_rough3d")
     extra = folder / "extra.yaml"
     members = {}
@@ -164,6 +171,7 @@ def ball_rough3d_results(tmp_path_factory) -> Results:
         members[name] = shipped("ch3_ball_rough3d", **{"load.normal_force": force, "load.passes": 2,
                                                        "motion.rolling_distance": "0.08 mm"})
         members[name].pop("sweep")
+    members["jamari_small"] = shipped("ch5_jamari_rolling_sliding", **JAMARI_SMALL)
     extra.write_text(yaml.safe_dump({"scenarios": members}))
     return _checked_run(folder, list(members), "quick", extra, bitwise=False)
 

@@ -1,6 +1,7 @@
 """A rigid ball rolling over a rough elastic-plastic strip in 3D (runin.rolling, 3D branch;
-ch3_ball_rough3d): the strip's surface, and a small real run through the workflow at the
-quick profile, at 0.05 N and 0.5 N over a 0.08 mm track, two passes (ball_rough3d_results)."""
+ch3_ball_rough3d), and with slip and wear (ch5_jamari_rolling_sliding): the strip's surface,
+and small real runs through the workflow at the quick profile (ball_rough3d_results): 0.05 N
+and 0.5 N over a 0.08 mm track, two passes; the Jamari ball over 0.06 mm, three revolutions."""
 import numpy as np
 import pandas as pd
 import pytest
@@ -60,3 +61,28 @@ def test_the_light_ball_leaves_the_strip_as_it_was_and_the_heavy_one_flattens_it
     assert (heavy["summit_lowering_um"] > 3 * heavy["residual_depth_um"]).all()
     assert heavy["Ra_um"].iloc[-1] < 0.98 * heavy_metrics["fresh_Ra_um"]
     assert heavy["profile_change_rms_um"].iloc[0] > 0.7 * heavy["profile_change_rms_um"].sum()
+
+
+def test_the_rolling_ball_wears_the_strip_by_archards_law_and_keeps_its_plastic_state(ball_rough3d_results):
+    """Every rolling step wears each contact node by k_D p slip dx, so the worn volume after n
+    passes over a track of length L is k_D slip F n L (the nodal forces p w sum to F; the
+    zone's interior nodes weigh h^2); the plastic strain carries through the wear updates."""
+    from conftest import JAMARI_SMALL
+    name = "jamari_small"
+    metrics = ball_rough3d_results.metrics(name)
+    case, derived = scn.resolve(name, shipped("ch5_jamari_rolling_sliding", **JAMARI_SMALL), "quick")
+    run = ball_rough3d_results.path(name, "work/rolling")
+    last = pd.read_csv(run / "steps.tsv", sep="\t")["step"].iloc[-1]
+    nodes = pd.read_csv(run / f"surface_{last:04d}.txt", sep=r"\s+")
+    worn = nodes[nodes["wear_mm"] > 0]
+    h, w = case["mesh"]["contact_size"], case["mesh"]["zone_half_width"]
+    assert (worn["x_mm"].abs() < derived["zone_length"] - 0.5 * h).all() and (worn["y_mm"].abs() < w - 0.5 * h).all()
+    F, L, n = case["load"]["normal_force"], case["motion"]["rolling_distance"], case["load"]["passes"]
+    expected = case["wear"]["specific_wear_rate"] * derived["slip"] * F * n * L
+    assert h * h * worn["wear_mm"].sum() == pytest.approx(expected, rel=1e-6)
+    history = pd.read_csv(ball_rough3d_results.path(name, "history.csv"))
+    assert history["sliding_distance_m"].iloc[-1] == pytest.approx(1e-3 * derived["slip"] * n * L, rel=1e-9)
+    assert (np.diff(history["wear_depth_um"]) >= 0).all() and history["revolutions"].iloc[-1] == n
+    assert metrics["wear_depth_um"] == pytest.approx(1e3 * worn["wear_mm"].max(), rel=1e-6)
+    passes = pd.DataFrame(metrics["passes"])
+    assert (np.diff(passes["max_equivalent_plastic_strain"]) >= 0).all() and passes["wear_depth_um"].iloc[0] > 0

@@ -3,8 +3,11 @@
 # 7 mm/s, slip 2.98 %, dry; plastic deformation and mild wear together, 40 cycles.
 # Assumptions (not given): k_D = 1e-6 mm^3/(N m), no friction traction, a synthetic
 # Gaussian surface of Ra 0.5 um (correlation length 20 um, seed 2) for the missing
-# measurement (Appendix C); sigma_Y = 1.183 GPa as section 3.5.5 assumes.
-# Not runnable yet: the plastic rolling-sliding wear model is a next step.
+# measurement (Appendix C); sigma_Y = 1.183 GPa as section 3.5.5 assumes. Each of the 40
+# cycles is one rolling pass over a 0.15 mm track (not given), whose every step wears the
+# strip by k_D p slip dx (runin.rolling: the 3D rolling model of ch3_jamari_mild_steel with
+# wear); the assumed k_D wears about 2 pm per pass (0.1 nm in 40), far below the plastic
+# flattening. Not in the default run (README).
 model: rolling_sliding_wear
 dimension: 3d
 geometry:
@@ -25,6 +28,7 @@ roughness:
 load:
   normal_force: 2.5 N
 motion:
+  rolling_distance: 0.15 mm
   velocity_1: 3.55294 mm/s  # v1 + v2 = 7 mm/s with slip = (v1 - v2) / v1
   slip: 0.0298
   revolutions: 40

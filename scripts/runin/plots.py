@@ -13,6 +13,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 from .analytic import kogut_etsion_force_ratio  # noqa: E402
 from .histories import force_column, peak_rows, residual_rows, size_column  # noqa: E402
+from .rolling import shown_passes  # noqa: E402
 
 
 def _save(fig, path):
@@ -327,13 +328,26 @@ def rolling(path, profiles: pd.DataFrame, summary: dict, title: str) -> None:
     """Surface profile in the middle of the track (3D: along the ball's path y = 0): fresh,
     loaded (cylinder or ball nearest the middle, dotted) and after each pass; the largest
     equivalent plastic strain with its increment per pass; Ra of the residual profile and
-    its rms change per pass; 3D: a map of the residual height change after the last pass."""
+    its rms change per pass; 3D: a map of the residual height change after the last pass and
+    the profile across the rolling direction at the track middle. Of many passes, the
+    profiles of the first, every tenth and the last."""
     metrics = summary["metrics"]
     passes = pd.DataFrame(metrics["passes"])
     strip = "y_mm" in profiles
-    fig, axes = plt.subplots(1, 4 if strip else 3, figsize=(18.5 if strip else 14.0, 4.0))
+    shown = [0] + shown_passes(int(passes["pass"].max()))
+    profiles = profiles[profiles["pass"].isin(shown)]
+    fig, axes = plt.subplots(1, 5 if strip else 3, figsize=(23.0 if strip else 14.0, 4.0))
     left, middle, right = axes[:3]
     if strip:
+        residual = profiles[~profiles["loaded"].astype(bool)]
+        x_mid = residual["x_mm"].unique()[np.argmin(np.abs(residual["x_mm"].unique()))]
+        for number, profile in residual[residual["x_mm"] == x_mid].groupby("pass"):
+            axes[4].plot(profile["y_mm"], profile["z_um"], "k--" if number == 0 else "-", lw=1.0 if number == 0 else 1.2,
+                         label="fresh" if number == 0 else f"after pass {number}")
+        axes[4].set_xlabel(f"y (mm), across the rolling direction at x = {x_mid:.3g} mm")
+        axes[4].set_ylabel("surface height z (um)")
+        axes[4].grid(alpha=0.3)
+        axes[4].legend(fontsize=8)
         last = profiles[(profiles["pass"] == profiles["pass"].max()) & ~profiles["loaded"].astype(bool)]
         change = last.set_index(["y_mm", "x_mm"])["z_um"] - profiles[profiles["pass"] == 0].set_index(
             ["y_mm", "x_mm"])["z_um"]
@@ -360,6 +374,9 @@ def rolling(path, profiles: pd.DataFrame, summary: dict, title: str) -> None:
     middle.set_ylabel("equivalent plastic strain")
     right.plot([0] + list(passes["pass"]), [metrics["fresh_Ra_um"]] + list(passes["Ra_um"]), "o-", label="Ra")
     right.plot(passes["pass"], passes["profile_change_rms_um"], "s--", label="profile change of the pass (rms)")
+    if "wear_depth_um" in passes:  # rolling with slip
+        right.plot(passes["pass"], passes["wear_depth_um"], "^-", label="deepest wear")
+        right.plot(passes["pass"], passes["mean_wear_depth_um"], "v:", label="mean wear of the band |y| <= a")
     right.set_xlabel("pass")
     right.set_ylabel("um")
     for ax in (left, middle, right):

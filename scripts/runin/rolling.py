@@ -77,8 +77,22 @@ def depth_line_x(case: dict, derived: dict) -> float:
     return float(x[inside][np.argmax(row[inside])])
 
 
+def is_worn(case: dict) -> bool:
+    """A ball rolling with slip over a worn flat (model rolling_sliding_wear)."""
+    return case["model"] == "rolling_sliding_wear"
+
+
+def shown_passes(passes: int) -> list[int]:
+    """The passes whose fields are saved and plotted: all of up to five, else the first,
+    every tenth and the last."""
+    if passes <= 5:
+        return list(range(1, passes + 1))
+    return sorted({1, passes, *range(10, passes + 1, 10)})
+
+
 def program(case: dict, derived: dict) -> list[Step]:
-    """Every pass: ramp to the load at the track start, roll to its end, lift off."""
+    """Every pass: ramp to the load at the track start, roll to its end, lift off; the fields
+    are saved with the counterface nearest the middle and after lift-off (shown passes)."""
     load = case["load"]
     control = "force" if "normal_force" in load else "displacement"
     peak = load["normal_force"] if control == "force" else load["interference"]
@@ -88,12 +102,25 @@ def program(case: dict, derived: dict) -> list[Step]:
     x0, x1, dx = track(case, derived)
     positions = np.append(np.arange(x0 + dx, x1, dx), x1)
     middle = int(np.argmin(np.abs(positions)))
-    steps = []
+    steps, shown = [], shown_passes(load["passes"])
     for cycle in range(1, load["passes"] + 1):
+        save = cycle in shown
         steps += [Step(code, peak * k / n_load, guess, False, cycle, x0) for k in range(1, n_load + 1)]
-        steps += [Step(code, peak, guess, i == middle, cycle, float(x)) for i, x in enumerate(positions)]
-        steps.append(Step(CONTROL_CODES["lift_off"], 0.0, 0.0, True, cycle, x1))
+        steps += [Step(code, peak, guess, save and i == middle, cycle, float(x)) for i, x in enumerate(positions)]
+        steps.append(Step(CONTROL_CODES["lift_off"], 0.0, 0.0, save, cycle, x1))
     return steps
+
+
+def middle_steps(case: dict, derived: dict) -> list[int]:
+    """Per pass, the number of its loaded step with the counterface nearest the track middle."""
+    steps = program(case, derived)
+    numbers = []
+    for cycle in range(1, case["load"]["passes"] + 1):
+        rolled = [(abs(step.x), number) for number, step in enumerate(steps, start=1)
+                  if step.cycle == cycle and step.control != CONTROL_CODES["lift_off"] and number > 1
+                  and step.x != steps[number - 2].x]
+        numbers.append(min(rolled)[1])
+    return numbers
 
 
 def mesh_spec(case: dict, derived: dict) -> BodyMeshSpec:
@@ -134,6 +161,8 @@ def solve(case: dict, derived: dict, workdir: Path, log: Path) -> dict:
     if is_3d(case) and is_rough(case):
         write_height_map(workdir / "body.txt", *strip_map(case, derived))
         options.update(body=4, bodyProfile=workdir / "body.txt")
+    if is_worn(case):  # Archard wear over each rolling step's sliding distance slip dx
+        options["wearRate"] = case["wear"]["specific_wear_rate"] * derived["slip"]
     freefem = run_freefem("contact3d.edp" if is_3d(case) else "contact2d.edp", options, log)
     return {"meshing": meshing, "freefem": freefem, "solves": 1, "rolling_steps": len(steps),
             "mesh_triangles": stats.triangles, "mesh_min_quality": stats.min_quality}
@@ -141,18 +170,20 @@ def solve(case: dict, derived: dict, workdir: Path, log: Path) -> dict:
 
 def track_surface(case: dict, derived: dict, path: Path) -> pd.DataFrame:
     """Surface nodes of one step over the middle half of the track: x_mm (3D also y_mm, over
-    the fine zone's strip), the fresh height z0_um and the current height z_um."""
+    the fine zone's strip), the fresh height z0_um, the depth worn off wear_um and the
+    current height z_um (fresh, less the wear, plus the normal displacement)."""
     x0, x1, _ = track(case, derived)
     if is_3d(case):
         nodes = read_surface_3d(path)
         nodes = nodes[nodes["y_mm"].abs() <= case["mesh"]["zone_half_width"] * (1 + 1e-9)]
         frame = pd.DataFrame({"x_mm": nodes["x_mm"].round(12), "y_mm": nodes["y_mm"].round(12),  # mesh round-off
-                              "z0_um": 1e3 * nodes["z0_mm"],
-                              "z_um": 1e3 * (nodes["z0_mm"] + nodes["uz_mm"])}).sort_values(["y_mm", "x_mm"])
+                              "z0_um": 1e3 * nodes["z0_mm"], "wear_um": 1e3 * nodes["wear_mm"],
+                              "z_um": 1e3 * (nodes["z0_mm"] - nodes["wear_mm"] + nodes["uz_mm"])}).sort_values(
+            ["y_mm", "x_mm"])
     else:
         nodes = read_surface(path)
-        frame = pd.DataFrame({"x_mm": nodes["x_mm"], "z0_um": 1e3 * nodes["y0_mm"],
-                              "z_um": 1e3 * (nodes["y0_mm"] + nodes["uy_mm"])})
+        frame = pd.DataFrame({"x_mm": nodes["x_mm"], "z0_um": 1e3 * nodes["y0_mm"], "wear_um": 1e3 * nodes["wear_mm"],
+                              "z_um": 1e3 * (nodes["y0_mm"] - nodes["wear_mm"] + nodes["uy_mm"])})
     inside = (frame["x_mm"] >= x0 + 0.25 * (x1 - x0)) & (frame["x_mm"] <= x1 - 0.25 * (x1 - x0))
     return frame[inside].reset_index(drop=True)
 
@@ -181,7 +212,9 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
     depth and profile change (rms, both against the fresh surface and the previous pass; 3D:
     over the rolled band |y| <= a), Ra of the residual profile (3D: along the path y = 0),
     plastic strain and its increment; over a rough strip also the lowering of its five
-    highest summits in the band beyond the band's mean sinking."""
+    highest summits in the band beyond the band's mean sinking; with wear (rolling with
+    slip) the deepest wear and the band's mean wear, and in the history the revolutions (passes),
+    the slid distance slip x rolled, the time rolled / V1 and the deepest wear."""
     steps = pd.read_csv(run_dir / "steps.tsv", sep="\t")
     history = pd.DataFrame({
         "step": steps["step"], "pass": steps["cycle"], "counterface_x_mm": steps["counterface_x_mm"],
@@ -201,10 +234,16 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
     def path(nodes: pd.DataFrame) -> pd.DataFrame:  # the line y = 0 the ball rolls along
         return nodes[nodes["y_mm"] == 0.0] if is_3d(case) else nodes
 
-    # The loaded step each pass saved (the cylinder nearest the middle), from the load program.
-    loaded_steps = [number for number, step in enumerate(program(case, derived), start=1)
-                    if step.save and step.control != CONTROL_CODES["lift_off"]]
+    if is_worn(case):  # rolling with slip: the rolled and slid distances, the time, the wear
+        distance = np.cumsum(np.abs(np.diff(steps["counterface_x_mm"], prepend=steps["counterface_x_mm"].iloc[0]))
+                             * (np.diff(steps["cycle"], prepend=steps["cycle"].iloc[0]) == 0))
+        distance = np.concatenate([[0.0], distance])  # rolled [mm]
+        history["revolutions"] = history["pass"]
+        history["sliding_distance_m"] = 1e-3 * derived["slip"] * distance
+        history["time_s"] = distance / case["motion"]["velocity_1"]
+        history["wear_depth_um"] = np.concatenate([[0.0], 1e3 * steps["max_wear_mm"]])
     lift_offs = steps[steps["control"] == CONTROL_CODES["lift_off"]]
+    loaded_steps = middle_steps(case, derived)
     fresh = None
     profiles, per_pass = [], []
     for (_, row), loaded in zip(lift_offs.iterrows(), loaded_steps):
@@ -215,13 +254,13 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
             summits = highest_summits(nodes[rolled], case["mesh"]["contact_size"]) if is_3d(case) and is_rough(case) else []
             summits = summits if len(summits) else None  # none in a band too narrow for a grid summit
             line = path(nodes)
-            profiles.append(nodes.drop(columns=["z0_um", "z_um"]).assign(step=0, **{"pass": 0}, loaded=False,
-                                                                          z_um=fresh))
+            profiles.append(nodes.drop(columns=["z0_um", "z_um", "wear_um"]).assign(step=0, **{"pass": 0},
+                                                                                     loaded=False, z_um=fresh))
         z = nodes["z_um"].to_numpy()
         z_loaded = track_surface(case, derived, run_dir / f"surface_{loaded:04d}.txt")["z_um"].to_numpy()
         for step, heights, state in ((loaded, z_loaded, True), (int(row["step"]), z, False)):
-            profiles.append(nodes.drop(columns=["z0_um", "z_um"]).assign(step=step, **{"pass": int(row["cycle"])},
-                                                                          loaded=state, z_um=heights))
+            profiles.append(nodes.drop(columns=["z0_um", "z_um", "wear_um"]).assign(
+                step=step, **{"pass": int(row["cycle"])}, loaded=state, z_um=heights))
         sinking = fresh[rolled] - z[rolled]
         record = {"pass": int(row["cycle"]), "residual_depth_um": float(np.mean(sinking)),
                   "max_equivalent_plastic_strain": float(row["max_eq_plastic_strain"]),
@@ -230,6 +269,9 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
                   "Ra_um": ra(line["x_mm"].to_numpy(), z[line.index])}
         if summits is not None:  # the highest summits lowered beyond the track's mean sinking
             record["summit_lowering_um"] = float(np.mean(sinking[summits]) - np.mean(sinking))
+        if is_worn(case):  # the deepest wear, and the mean of the rolled band
+            record.update(wear_depth_um=1e3 * float(row["max_wear_mm"]),
+                          mean_wear_depth_um=float(np.mean(nodes["wear_um"].to_numpy()[rolled])))
         per_pass.append(record)
         previous = z
     table = pd.DataFrame(per_pass)

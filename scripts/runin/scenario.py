@@ -730,6 +730,27 @@ def _slip(name: str, case: dict) -> float:
     return slip
 
 
+def _rolling_wear_defaults(name: str, case: dict, profile: str) -> dict:
+    """Defaults of a rigid ball rolling with slip over a rough elastic-plastic flat, the worn
+    body (ch5_jamari_rolling_sliding; runin.rolling with wear): each revolution is one pass
+    over the track (load.passes = motion.revolutions), and every rolling step wears the
+    strip by Archard's law over the step's sliding distance, dh = k_D p slip dx (eq. 5.3:
+    the flat's points slide slip dx while the contact moves dx over them); otherwise the
+    defaults of the 3D rolling model."""
+    if case.get("dimension") != "3d":
+        raise ScenarioError(name, "dimension", case.get("dimension"), "a ball rolling on a worn flat runs in 3d")
+    if case.get("counterface", "rigid") != "rigid":
+        raise ScenarioError(name, "counterface", case["counterface"], "the ball on a plastic worn flat is rigid")
+    slip = _slip(name, case)
+    revolutions = case["motion"]["revolutions"]
+    if revolutions != int(revolutions) or revolutions < 1:
+        raise ScenarioError(name, "motion.revolutions", revolutions, "expected a whole number of passes (>= 1)")
+    case.setdefault("load", {})["passes"] = int(revolutions)
+    derived = _rolling3d_defaults(name, case, profile)
+    derived["slip"] = slip
+    return derived
+
+
 def _rolling_sliding_defaults(name: str, case: dict, profile: str) -> dict:
     """Defaults of a rolling_sliding_wear scenario (an elastic ball or ellipsoid, the worn
     body, on a cylinder, in 3D with the equivalent modulus): the Hertz contact of the gap's
@@ -737,8 +758,11 @@ def _rolling_sliding_defaults(name: str, case: dict, profile: str) -> dict:
     (elements per contact along the short semi-axis a_x), the blocks and the increment
     control of the wear loop (runin.rolling_sliding). With artificial asperities
     (runin.rough_rolling_sliding): a half block 30 Hertz semi-axes wide, its zone's grid
-    elements_per_pitch spacings per asperity pitch."""
+    elements_per_pitch spacings per asperity pitch. A sphere_on_flat: a rigid ball on a
+    rough elastic-plastic flat (_rolling_wear_defaults)."""
     geometry = case["geometry"]
+    if geometry["kind"] == "sphere_on_flat":
+        return _rolling_wear_defaults(name, case, profile)
     kinds = {"ball_on_cylinder", "ellipsoid_on_cylinder"}
     if geometry["kind"] not in kinds:
         raise ScenarioError(name, "geometry.kind", geometry["kind"], f"rolling_sliding_wear models one of {sorted(kinds)}")

@@ -112,6 +112,9 @@ def rolling_metrics(case: dict, derived: dict, per_pass: dict, ratio: float = 0.
                "running_in_ratio": ratio}
     if "summits" in per_pass:  # a rough 3D strip: its highest summits in the rolled band
         metrics["summits"] = per_pass["summits"]
+    if "wear_depth_um" in final:  # rolling with slip: the wear after the last revolution
+        metrics.update(wear_depth_um=final["wear_depth_um"], mean_wear_depth_um=final["mean_wear_depth_um"],
+                       revolutions=final["pass"], slip=derived["slip"])
     Y = case["material"].get("yield_stress")
     if Y is not None and "hertz_max_pressure" in derived:
         metrics["hertz_max_pressure_to_k"] = derived["hertz_max_pressure"] / (Y / math.sqrt(3.0))
