@@ -340,7 +340,7 @@ def rolling(path, profiles: pd.DataFrame, summary: dict, title: str) -> None:
     left, middle, right = axes[:3]
     if strip:
         residual = profiles[~profiles["loaded"].astype(bool)]
-        x_mid = residual["x_mm"].unique()[np.argmin(np.abs(residual["x_mm"].unique()))]
+        x_mid = residual["x_mm"].unique()[np.argmin(np.abs(residual["x_mm"].unique()))] + 0.0  # no "-0"
         for number, profile in residual[residual["x_mm"] == x_mid].groupby("pass"):
             axes[4].plot(profile["y_mm"], profile["z_um"], "k--" if number == 0 else "-", lw=1.0 if number == 0 else 1.2,
                          label="fresh" if number == 0 else f"after pass {number}")
