@@ -324,6 +324,31 @@ def giwm_sweep(path, histories: list, summaries: list, reference: dict, title: s
     _save(fig, path)
 
 
+def _strip_panels(fig, change_ax, across_ax, residual: pd.DataFrame) -> None:
+    """3D strip (residual profiles with y_mm): the map of the height change after the last
+    pass, and the profiles across the rolling direction at the node row nearest x = 0."""
+    last = residual[residual["pass"] == residual["pass"].max()]
+    change = last.set_index(["y_mm", "x_mm"])["z_um"] - residual[residual["pass"] == 0].set_index(
+        ["y_mm", "x_mm"])["z_um"]
+    grid = change.unstack("x_mm")
+    scale = abs(grid.to_numpy()).max()
+    image = change_ax.pcolormesh(grid.columns, grid.index, grid.to_numpy(), cmap="RdBu_r", shading="nearest",
+                                 vmin=-scale, vmax=scale)
+    fig.colorbar(image, ax=change_ax, label=f"height change after pass {int(last['pass'].iloc[0])} (um)")
+    change_ax.set_xlabel("x (mm), rolling direction")
+    change_ax.set_ylabel("y (mm)")
+    change_ax.set_aspect("equal")
+    stations = residual["x_mm"].unique()
+    x_mid = stations[np.argmin(np.abs(stations))] + 0.0  # no "-0"
+    for number, profile in residual[residual["x_mm"] == x_mid].groupby("pass"):
+        across_ax.plot(profile["y_mm"], profile["z_um"], "k--" if number == 0 else "-", lw=1.0 if number == 0 else 1.2,
+                       label="fresh" if number == 0 else f"after pass {number}")
+    across_ax.set_xlabel(f"y (mm), across the rolling direction at x = {x_mid:.3g} mm")
+    across_ax.set_ylabel("surface height z (um)")
+    across_ax.grid(alpha=0.3)
+    across_ax.legend(fontsize=8)
+
+
 def rolling(path, profiles: pd.DataFrame, summary: dict, title: str) -> None:
     """Surface profile in the middle of the track (3D: along the ball's path y = 0): fresh,
     loaded (cylinder or ball nearest the middle, dotted) and after each pass; the largest
@@ -339,25 +364,7 @@ def rolling(path, profiles: pd.DataFrame, summary: dict, title: str) -> None:
     fig, axes = plt.subplots(1, 5 if strip else 3, figsize=(23.0 if strip else 14.0, 4.0))
     left, middle, right = axes[:3]
     if strip:
-        residual = profiles[~profiles["loaded"].astype(bool)]
-        x_mid = residual["x_mm"].unique()[np.argmin(np.abs(residual["x_mm"].unique()))] + 0.0  # no "-0"
-        for number, profile in residual[residual["x_mm"] == x_mid].groupby("pass"):
-            axes[4].plot(profile["y_mm"], profile["z_um"], "k--" if number == 0 else "-", lw=1.0 if number == 0 else 1.2,
-                         label="fresh" if number == 0 else f"after pass {number}")
-        axes[4].set_xlabel(f"y (mm), across the rolling direction at x = {x_mid:.3g} mm")
-        axes[4].set_ylabel("surface height z (um)")
-        axes[4].grid(alpha=0.3)
-        axes[4].legend(fontsize=8)
-        last = profiles[(profiles["pass"] == profiles["pass"].max()) & ~profiles["loaded"].astype(bool)]
-        change = last.set_index(["y_mm", "x_mm"])["z_um"] - profiles[profiles["pass"] == 0].set_index(
-            ["y_mm", "x_mm"])["z_um"]
-        grid = change.unstack("x_mm")
-        image = axes[3].pcolormesh(grid.columns, grid.index, grid.to_numpy(), cmap="RdBu_r", shading="nearest",
-                                   vmin=-abs(grid.to_numpy()).max(), vmax=abs(grid.to_numpy()).max())
-        fig.colorbar(image, ax=axes[3], label=f"height change after pass {int(last['pass'].iloc[0])} (um)")
-        axes[3].set_xlabel("x (mm), rolling direction")
-        axes[3].set_ylabel("y (mm)")
-        axes[3].set_aspect("equal")
+        _strip_panels(fig, axes[3], axes[4], profiles[~profiles["loaded"].astype(bool)])
         profiles = profiles[profiles["y_mm"] == 0.0]
     fresh = profiles[profiles["pass"] == 0]
     left.plot(fresh["x_mm"], fresh["z_um"], "k--", lw=1.0, label="fresh")

@@ -27,7 +27,7 @@ from .freefem import run as run_freefem
 from .freefem import write_height_map
 from .histories import force_column, read_info, read_surface, read_surface_3d
 from .meshing import BlockMeshSpec, BodyMeshSpec, build_block_mesh, build_body_mesh
-from .roughness import Surface, gaussian
+from .roughness import Surface, gaussian, summit_labels
 from .scenario import is_rough
 from .static_contact import CONTROL_CODES, Step, body_profile, solver_options, write_program
 
@@ -64,12 +64,13 @@ def strip_map(case: dict, derived: dict) -> tuple[np.ndarray, float, float, floa
     return z, -(n_x + 1) * s, -(n_y + 1) * s, s
 
 
-def depth_line_x(case: dict, derived: dict) -> float:
-    """x of the stress-depth line: in 3D over a rough strip, the highest point of the rolling
-    path (y = 0) in the middle half of the track, an asperity's summit; else the middle."""
-    if not (is_3d(case) and is_rough(case)):
+def depth_line_x(case: dict, derived: dict, strip: tuple | None) -> float:
+    """x of the stress-depth line: over a rough strip (strip_map's result), the highest point
+    of the rolling path (y = 0) in the middle half of the track, an asperity's summit; else
+    the middle."""
+    if strip is None:
         return 0.0
-    z, x0, y0, s = strip_map(case, derived)
+    z, x0, y0, s = strip
     x = x0 + s * np.arange(z.shape[0])
     x_lo, x_hi, _ = track(case, derived)
     inside = np.abs(x) <= 0.25 * (x_hi - x_lo)
@@ -99,9 +100,8 @@ def program(case: dict, derived: dict) -> list[Step]:
     code, n_load = CONTROL_CODES[control], case["solver"]["load_steps"]
     size = derived["contact_size_estimate"]
     guess = size**2 / (2.0 * case["geometry"]["radius"])
-    x0, x1, dx = track(case, derived)
-    positions = np.append(np.arange(x0 + dx, x1, dx), x1)
-    middle = int(np.argmin(np.abs(positions)))
+    x0, x1, _ = track(case, derived)
+    positions, middle = rolled_positions(case, derived)
     steps, shown = [], shown_passes(load["passes"])
     for cycle in range(1, load["passes"] + 1):
         save = cycle in shown
@@ -111,16 +111,21 @@ def program(case: dict, derived: dict) -> list[Step]:
     return steps
 
 
+def rolled_positions(case: dict, derived: dict) -> tuple[np.ndarray, int]:
+    """The counterface positions of a pass's rolling steps [mm], and the index of the one
+    nearest the track middle."""
+    x0, x1, dx = track(case, derived)
+    positions = np.append(np.arange(x0 + dx, x1, dx), x1)
+    return positions, int(np.argmin(np.abs(positions)))
+
+
 def middle_steps(case: dict, derived: dict) -> list[int]:
-    """Per pass, the number of its loaded step with the counterface nearest the track middle."""
-    steps = program(case, derived)
-    numbers = []
-    for cycle in range(1, case["load"]["passes"] + 1):
-        rolled = [(abs(step.x), number) for number, step in enumerate(steps, start=1)
-                  if step.cycle == cycle and step.control != CONTROL_CODES["lift_off"] and number > 1
-                  and step.x != steps[number - 2].x]
-        numbers.append(min(rolled)[1])
-    return numbers
+    """Per pass, the number of its loaded step with the counterface nearest the track middle
+    (a pass: load_steps of ramp, the rolling steps, the lift-off)."""
+    positions, middle = rolled_positions(case, derived)
+    ramp = case["solver"]["load_steps"]
+    per_pass = ramp + len(positions) + 1
+    return [cycle * per_pass + ramp + middle + 1 for cycle in range(case["load"]["passes"])]
 
 
 def mesh_spec(case: dict, derived: dict) -> BodyMeshSpec:
@@ -157,9 +162,10 @@ def solve(case: dict, derived: dict, workdir: Path, log: Path) -> dict:
     steps = program(case, derived)
     write_program(steps, workdir / "program.txt")
     options = solver_options(case, derived, workdir)
-    options.update(mirror=0, cfX=steps[0].x, depthX=depth_line_x(case, derived), shiftGap=int(not is_rough(case)))
-    if is_3d(case) and is_rough(case):
-        write_height_map(workdir / "body.txt", *strip_map(case, derived))
+    strip = strip_map(case, derived) if is_3d(case) and is_rough(case) else None
+    options.update(mirror=0, cfX=steps[0].x, depthX=depth_line_x(case, derived, strip), shiftGap=int(not is_rough(case)))
+    if strip is not None:
+        write_height_map(workdir / "body.txt", *strip)
         options.update(body=4, bodyProfile=workdir / "body.txt")
     if is_worn(case):  # Archard wear over each rolling step's sliding distance slip dx
         options["wearRate"] = case["wear"]["specific_wear_rate"] * derived["slip"]
@@ -190,18 +196,15 @@ def track_surface(case: dict, derived: dict, path: Path) -> pd.DataFrame:
 
 def highest_summits(nodes: pd.DataFrame, h: float, count: int = 5) -> np.ndarray:
     """Indices (rows of `nodes`, a 3D strip on its grid of spacing h [mm]) of the `count`
-    highest fresh local maxima: nodes above their eight grid neighbours."""
+    highest fresh summits off the strip's edge: the nodes a discrete ascent ends on
+    (roughness.summit_labels)."""
     x, y = nodes["x_mm"].to_numpy(), nodes["y_mm"].to_numpy()
     i, j = np.rint((x - x.min()) / h).astype(int), np.rint((y - y.min()) / h).astype(int)
     grid = np.full((i.max() + 1, j.max() + 1), -np.inf)
     grid[i, j] = nodes["z0_um"].to_numpy()
-    padded = np.pad(grid, 1, constant_values=np.inf)  # no summit on the edge of the strip
-    top = np.ones(grid.shape, dtype=bool)
-    for di in (-1, 0, 1):
-        for dj in (-1, 0, 1):
-            if di or dj:
-                top &= grid > padded[1 + di:1 + di + grid.shape[0], 1 + dj:1 + dj + grid.shape[1]]
-    summits = np.flatnonzero(top[i, j])
+    flat = i * grid.shape[1] + j
+    interior = (i > 0) & (i < i.max()) & (j > 0) & (j < j.max())
+    summits = np.flatnonzero((summit_labels(grid, None)[flat] == flat) & interior)
     return summits[np.argsort(-nodes["z0_um"].to_numpy()[summits])][:count]
 
 

@@ -47,7 +47,7 @@ from .freefem import run as run_freefem
 from .freefem import write_height_map
 from .meshing import BlockMeshSpec, build_block_mesh
 from .rolling_sliding import write_block
-from .roughness import Surface, asperity_heights, gaussian
+from .roughness import Surface, asperity_heights, gaussian, summit_labels
 from .sliding_wear import block_edges
 from .rough_rolling_sliding import Solver, fe_solver
 from .wear import Compliance, asperity_block_tables, chained_rows
@@ -111,31 +111,6 @@ def roughness_map(case: dict, grid: Grid) -> np.ndarray:
                        Rq=spec.get("Rq"))
     z = surface.heights[::k, ::k]
     return z - z.max()
-
-
-def summit_labels(z: np.ndarray, base: float | None) -> np.ndarray:
-    """Per node (flat index) the flat index of the summit that a discrete ascent reaches from
-    it, each move to the highest of the eight neighbours; -1 on the base (z <= base) between
-    caps."""
-    n_x, n_y = z.shape
-    index = np.arange(z.size).reshape(z.shape)
-    padded, padded_index = np.pad(z, 1, constant_values=-np.inf), np.pad(index, 1, constant_values=-1)
-    best, best_z = index.copy(), z.copy()
-    for di in (-1, 0, 1):
-        for dj in (-1, 0, 1):
-            neighbour = padded[1 + di:1 + di + n_x, 1 + dj:1 + dj + n_y]
-            higher = neighbour > best_z
-            best_z = np.where(higher, neighbour, best_z)
-            best = np.where(higher, padded_index[1 + di:1 + di + n_x, 1 + dj:1 + dj + n_y], best)
-    pointer = best.ravel()
-    while True:
-        following = pointer[pointer]
-        if np.array_equal(following, pointer):
-            break
-        pointer = following
-    if base is not None:
-        pointer = np.where(z.ravel() <= base, -1, pointer)
-    return pointer
 
 
 @dataclass

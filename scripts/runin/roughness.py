@@ -162,6 +162,31 @@ def asperity_heights(x, y, radius: float, height: float, pitch: float, kind: str
     return np.maximum(np.sqrt(np.maximum(radius**2 - r2, 0.0)) - (radius - height), 0.0)
 
 
+def summit_labels(z: np.ndarray, base: float | None) -> np.ndarray:
+    """Per node (flat index) the flat index of the summit that a discrete ascent reaches from
+    it, each move to the highest of the eight neighbours; -1 on the base (z <= base) between
+    caps."""
+    n_x, n_y = z.shape
+    index = np.arange(z.size).reshape(z.shape)
+    padded, padded_index = np.pad(z, 1, constant_values=-np.inf), np.pad(index, 1, constant_values=-1)
+    best, best_z = index.copy(), z.copy()
+    for di in (-1, 0, 1):
+        for dj in (-1, 0, 1):
+            neighbour = padded[1 + di:1 + di + n_x, 1 + dj:1 + dj + n_y]
+            higher = neighbour > best_z
+            best_z = np.where(higher, neighbour, best_z)
+            best = np.where(higher, padded_index[1 + di:1 + di + n_x, 1 + dj:1 + dj + n_y], best)
+    pointer = best.ravel()
+    while True:
+        following = pointer[pointer]
+        if np.array_equal(following, pointer):
+            break
+        pointer = following
+    if base is not None:
+        pointer = np.where(z.ravel() <= base, -1, pointer)
+    return pointer
+
+
 def line_profile(spec: dict, x_start: float, length: float, spacing: float,
                  summit_at: float | None = None) -> tuple[np.ndarray, np.ndarray]:
     """The profile of a scenario's `roughness` block along x from x_start over `length`

@@ -545,6 +545,7 @@ def _rolling3d_defaults(name: str, case: dict, profile: str) -> dict:
                             "synthetic Gaussian surface (kind synthetic with a correlation_length)")
     distance = _required(name, case, "motion.rolling_distance", "'0.3 mm'")
     given = set(case.get("mesh", {})) | {f"geometry.{key}" for key in case["geometry"]}
+    given |= {f"output.{key}" for key in case.get("output", {})}
     solver = case.setdefault("solver", {})
     solver.setdefault("load_steps", 2 if profile == "quick" else 4)
     derived = _static_defaults(name, case, profile)
@@ -576,7 +577,8 @@ def _rolling3d_defaults(name: str, case: dict, profile: str) -> dict:
     if "far_size" not in given:
         mesh["far_size"] = geometry["width"] / 4.0
     solver.setdefault("rolling_step_fraction", PROFILES[profile]["rolling_step_fraction"])
-    case["output"]["depth_line"] = min(4.0 * a, 0.9 * geometry["depth"])
+    if "output.depth_line" not in given:
+        case["output"]["depth_line"] = min(4.0 * a, 0.9 * geometry["depth"])
     return derived
 
 
@@ -745,7 +747,10 @@ def _rolling_wear_defaults(name: str, case: dict, profile: str) -> dict:
     revolutions = case["motion"]["revolutions"]
     if revolutions != int(revolutions) or revolutions < 1:
         raise ScenarioError(name, "motion.revolutions", revolutions, "expected a whole number of passes (>= 1)")
-    case.setdefault("load", {})["passes"] = int(revolutions)
+    load = case.setdefault("load", {})
+    if load.get("passes", revolutions) != revolutions:
+        raise ScenarioError(name, "load.passes", load["passes"], "one pass per revolution: give motion.revolutions only")
+    load["passes"] = int(revolutions)
     derived = _rolling3d_defaults(name, case, profile)
     derived["slip"] = slip
     return derived
