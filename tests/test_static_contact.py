@@ -139,11 +139,12 @@ def test_validation_table_lists_every_comparison_and_all_pass(full_results):
 
 
 @pytest.mark.parametrize("dimension", ["axisymmetric", "plane_strain", "3d"])
-def test_the_internal_forces_from_the_strain_matrices_are_the_assembled_ones(tmp_path, dimension):
+def test_the_forces_and_the_tangent_from_the_strain_matrices_are_the_assembled_ones(tmp_path, dimension):
     """The solver takes its internal forces from the stresses at the quadrature points through
-    the strain matrices (kinematics includes, STRESSFORCES); with -checkForces 1 it also
-    assembles the integral at every return map, and the two agree to round-off, on a sphere
-    indented to 5 omega_c (hoop strains in axisymmetry, plane strain, P1 tetrahedra in 3D)."""
+    the strain matrices (kinematics includes, STRESSFORCES), and its plastic tangent from the
+    stiffness plus B' dD B at the yielding points (plugin plasticTangent); with -checkForces 1
+    and -checkTangent 1 it also assembles both integrals, and they agree to round-off, on a
+    sphere indented to 5 omega_c (hoop strains in axisymmetry, plane strain, P1 tetrahedra in 3D)."""
     from conftest import shipped
     from runin import scenario as scn
     from runin import static_contact
@@ -157,9 +158,10 @@ def test_the_internal_forces_from_the_strain_matrices_are_the_assembled_ones(tmp
     static_contact.build_mesh(case, derived, tmp_path / "mesh.msh")
     static_contact.write_program(static_contact.program(case, derived, "displacement", case["load"]["interference"]),
                                  tmp_path / "program.txt")
-    options = static_contact.solver_options(case, derived, tmp_path) | {"checkForces": 1, "vtk": 0}
+    options = static_contact.solver_options(case, derived, tmp_path) | {"checkForces": 1, "checkTangent": 1, "vtk": 0}
     run_freefem(static_contact.solver_script(case), options, tmp_path / "freefem.log")
     profile = dict(line.split() for line in (tmp_path / "solver_profile.txt").read_text().splitlines())
     steps = pd.read_csv(tmp_path / "steps.tsv", sep="\t")
     assert steps["max_eq_plastic_strain"].max() > 1e-3
     assert float(profile["stress_forces_gap"]) < 1e-12
+    assert int(profile["assemblies"]) > 1 and float(profile["tangent_gap"]) < 1e-12

@@ -2,9 +2,10 @@
 
 Parameters reach the solver as command-line options (read by freefem/include/params.idp)
 and, for tables, as files whose paths are options; nothing is pasted into FreeFEM source.
-The solver loads one plugin of this project, freefem/plugins/RuninMumps.cpp (MUMPS
-factorisations that keep their analysis); it is compiled with FreeFEM's ff-c++ the first
-time a run needs it, and again whenever its source changes.
+The solver loads one plugin of this project, freefem/plugins/RuninSolver.cpp (MUMPS
+factorisations that keep their analysis, the plastic part of the consistent tangent); it is
+compiled with FreeFEM's ff-c++ the first time a run needs it, and again whenever its source
+changes.
 """
 from __future__ import annotations
 
@@ -58,7 +59,7 @@ def executable() -> str:
     return path
 
 
-PLUGIN_SOURCE = FREEFEM_DIR / "plugins" / "RuninMumps.cpp"
+PLUGIN_SOURCE = FREEFEM_DIR / "plugins" / "RuninSolver.cpp"
 PLUGIN_BUILD = FREEFEM_DIR / "plugins" / "build"
 
 
@@ -78,11 +79,11 @@ def _mumps_library() -> str:
 
 
 def plugin_dir() -> Path:
-    """The folder of the compiled RuninMumps plugin, built first if it is missing or older
+    """The folder of the compiled RuninSolver plugin, built first if it is missing or older
     than its source. Concurrent jobs wait for one build (a file lock); the library appears
     complete or not at all."""
     digest = hashlib.sha256(PLUGIN_SOURCE.read_bytes()).hexdigest()
-    target, stamp = PLUGIN_BUILD / "RuninMumps.so", PLUGIN_BUILD / "RuninMumps.sha256"
+    target, stamp = PLUGIN_BUILD / "RuninSolver.so", PLUGIN_BUILD / "RuninSolver.sha256"
 
     def current() -> bool:
         return target.exists() and stamp.exists() and stamp.read_text().strip() == digest
@@ -101,7 +102,7 @@ def plugin_dir() -> Path:
             shutil.copy(PLUGIN_SOURCE, work)
             build = subprocess.run([compiler, PLUGIN_SOURCE.name, _mumps_library()], cwd=work,
                                    capture_output=True, text=True, stdin=subprocess.DEVNULL)
-            built = Path(work) / "RuninMumps.so"
+            built = Path(work) / "RuninSolver.so"
             if build.returncode != 0 or not built.exists():
                 log = PLUGIN_BUILD / "build.log"
                 log.write_text(build.stdout + build.stderr)
