@@ -153,6 +153,25 @@ def rough_pin_results(tmp_path_factory) -> Results:
                                  "rough_pin_fine_summit"], "quick", extra, bitwise=False)
 
 
+#: ch3_rolling_rough2d coarsened for the tests: 4 elements per asperity contact (quick: 6) and
+#: rolling steps of one contact width estimate (quick: half of one).
+ROUGH2D_SMALL = {"mesh.elements_per_contact": 4, "solver.rolling_step_fraction": 1.0}
+
+
+@pytest.fixture(scope="session")
+def rough_rolling2d_results(tmp_path_factory) -> Results:
+    """ch3_rolling_rough2d as ROUGH2D_SMALL at omega* = 1 and 9, three passes over one asperity
+    pitch, at the quick profile (MUMPS: no test here compares runs to the last bit)."""
+    folder = tmp_path_factory.mktemp("rough_rolling2d")
+    extra = folder / "extra.yaml"
+    members = {}
+    for name, ratio in (("rough2d_light", 1), ("rough2d_heavy", 9)):
+        members[name] = shipped("ch3_rolling_rough2d", **ROUGH2D_SMALL, **{"load.interference_ratio": ratio})
+        members[name].pop("sweep")
+    extra.write_text(yaml.safe_dump({"scenarios": members}))
+    return _checked_run(folder, list(members), "quick", extra, bitwise=False)
+
+
 #: ch5_jamari_rolling_sliding shortened for the tests: three revolutions over a 0.06 mm track,
 #: with a k_D a thousand times the assumed one, so that the wear is well above round-off.
 JAMARI_SMALL = {"motion.revolutions": 3, "motion.rolling_distance": "0.06 mm",

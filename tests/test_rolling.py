@@ -1,5 +1,6 @@
 """Rolling contact through the workflow (user_rolling: runin.checks.johnson_case at
-p0 = 3.6 k, between first yield and shakedown), and the rough block of ch3_rolling_rough2d.
+p0 = 3.6 k, between first yield and shakedown), and the rough block of ch3_rolling_rough2d
+(its mesh, and the thesis' trends on a coarsened run: rough_rolling2d_results).
 Johnson's three regimes are model checks (tests/test_model_checks.py)."""
 import numpy as np
 import pandas as pd
@@ -37,6 +38,27 @@ def test_the_rough_block_has_its_asperity_rows_and_elements_that_resolve_one_asp
     contact = 0.7 * np.sqrt(2 * r_eff * case["load"]["interference"])
     assert derived["contact_size_estimate"] == pytest.approx(contact, rel=1e-12)
     assert case["mesh"]["contact_size"] == pytest.approx(contact / 6, rel=1e-12)
+
+
+def test_the_rough_rows_run_in_as_the_thesis_shows(rough_rolling2d_results):
+    """ch3_rolling_rough2d, three passes over the asperity at the track middle (thesis section
+    3.4, Fig. 3.20-3.27), measured on the middle half of the track: most of the change
+    happens in pass 1 (over 70 % of the three passes' rms profile change), omega* = 9
+    flattens the summit (it sinks more than the profile's mean, and Ra falls by over a
+    third), and omega* = 1 changes the profile by under 5 % of what omega* = 9 does."""
+    results = rough_rolling2d_results
+    light, heavy = (pd.DataFrame(results.metrics(name)["passes"]) for name in ("rough2d_light", "rough2d_heavy"))
+    for passes in (light, heavy):
+        assert passes["profile_change_rms_um"].iloc[0] > 0.7 * passes["profile_change_rms_um"].sum()
+    change = {name: p["profile_change_from_fresh_rms_um"].iloc[-1] for name, p in (("light", light), ("heavy", heavy))}
+    assert 0 < change["light"] < 0.05 * change["heavy"]
+    assert heavy["Ra_um"].iloc[-1] < (2 / 3) * results.metrics("rough2d_heavy")["fresh_Ra_um"]
+    profiles = pd.read_csv(results.path("rough2d_heavy", "profiles.csv"))
+    fresh = profiles[profiles["pass"] == 0].set_index("x_mm")["z_um"]
+    last = profiles[(profiles["pass"] == 3) & ~profiles["loaded"]].set_index("x_mm")["z_um"]
+    sinking = (fresh - last).dropna()
+    summit = sinking.index[np.argmin(np.abs(sinking.index))]  # the summit sits at x = 0
+    assert sinking[summit] > 1.5 * sinking.mean() > 0
 
 
 def test_force_controlled_rolling_converges_where_the_translated_start_cycles(tmp_path):
