@@ -10,6 +10,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.ticker import MaxNLocator  # noqa: E402
 
 from .analytic import kogut_etsion_force_ratio  # noqa: E402
 from .histories import force_column, peak_rows, residual_rows, size_column  # noqa: E402
@@ -386,6 +387,8 @@ def rolling(path, profiles: pd.DataFrame, summary: dict, title: str) -> None:
         right.plot(passes["pass"], passes["mean_wear_depth_um"], "v:", label="mean wear of the band |y| <= a")
     right.set_xlabel("pass")
     right.set_ylabel("um")
+    for ax in (middle, right):
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))  # passes are whole numbers
     for ax in (left, middle, right):
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
