@@ -153,9 +153,11 @@ def rough_pin_results(tmp_path_factory) -> Results:
                                  "rough_pin_fine_summit"], "quick", extra, bitwise=False)
 
 
-#: ch3_rolling_rough2d coarsened for the tests: 4 elements per asperity contact (quick: 6) and
-#: rolling steps of one contact width estimate (quick: half of one).
-ROUGH2D_SMALL = {"mesh.elements_per_contact": 4, "solver.rolling_step_fraction": 1.0}
+#: ch3_rolling_rough2d coarsened for the tests: rolling steps of one contact width estimate
+#: (quick: half of one) and, per interference ratio, 3 (omega* = 1, whose small contacts make the
+#: most elements) or 4 elements per asperity contact (quick: 6).
+ROUGH2D_SMALL = {"solver.rolling_step_fraction": 1.0}
+ROUGH2D_ELEMENTS = {1: 3, 9: 4}
 
 
 @pytest.fixture(scope="session")
@@ -166,7 +168,8 @@ def rough_rolling2d_results(tmp_path_factory) -> Results:
     extra = folder / "extra.yaml"
     members = {}
     for name, ratio in (("rough2d_light", 1), ("rough2d_heavy", 9)):
-        members[name] = shipped("ch3_rolling_rough2d", **ROUGH2D_SMALL, **{"load.interference_ratio": ratio})
+        members[name] = shipped("ch3_rolling_rough2d", **ROUGH2D_SMALL, **{
+            "load.interference_ratio": ratio, "mesh.elements_per_contact": ROUGH2D_ELEMENTS[ratio]})
         members[name].pop("sweep")
     extra.write_text(yaml.safe_dump({"scenarios": members}))
     return _checked_run(folder, list(members), "quick", extra, bitwise=False)
