@@ -79,11 +79,11 @@ def _mumps_library() -> str:
 
 
 def plugin_dir() -> Path:
-    """The folder of the compiled RuninSolver plugin, built first if it is missing or older
+    """The folder of the compiled plugin (PLUGIN_SOURCE), built first if it is missing or older
     than its source. Concurrent jobs wait for one build (a file lock); the library appears
     complete or not at all."""
     digest = hashlib.sha256(PLUGIN_SOURCE.read_bytes()).hexdigest()
-    target, stamp = PLUGIN_BUILD / "RuninSolver.so", PLUGIN_BUILD / "RuninSolver.sha256"
+    target, stamp = PLUGIN_BUILD / f"{PLUGIN_SOURCE.stem}.so", PLUGIN_BUILD / f"{PLUGIN_SOURCE.stem}.sha256"
 
     def current() -> bool:
         return target.exists() and stamp.exists() and stamp.read_text().strip() == digest
@@ -102,7 +102,7 @@ def plugin_dir() -> Path:
             shutil.copy(PLUGIN_SOURCE, work)
             build = subprocess.run([compiler, PLUGIN_SOURCE.name, _mumps_library()], cwd=work,
                                    capture_output=True, text=True, stdin=subprocess.DEVNULL)
-            built = Path(work) / "RuninSolver.so"
+            built = Path(work) / target.name
             if build.returncode != 0 or not built.exists():
                 log = PLUGIN_BUILD / "build.log"
                 log.write_text(build.stdout + build.stderr)
