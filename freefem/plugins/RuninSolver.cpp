@@ -151,6 +151,28 @@ long mumpsSolve(const long &slotNo, KN< double > *const &x, KN< double > *const 
 }
 
 
+long mumpsSolveMany(const long &slotNo, KNM< double > *const &x, KNM< double > *const &b) {
+  auto found = slots.find(slotNo);
+  if (found == slots.end() || !found->second.factorised)
+    refuse("mumpsSolveMany on slot " + std::to_string(slotNo) + ", which holds no factorisation");
+  Slot &s = found->second;
+  if (b->N() != s.id.n)
+    refuse("mumpsSolveMany: right-hand sides of size " + std::to_string(b->N()) + " for a matrix of size " +
+           std::to_string(s.id.n));
+  const long n = b->N(), m = b->M();
+  std::vector< double > work(n*m);
+  for (long j = 0; j < m; ++j)
+    for (long i = 0; i < n; ++i) work[i + n*j] = (*b)(i, j);
+  s.id.nrhs = m;
+  s.id.lrhs = n;
+  s.id.rhs = work.data();
+  call(s, JOB_SOLVE, "solve");
+  x->resize(n, m);
+  for (long j = 0; j < m; ++j)
+    for (long i = 0; i < n; ++i) (*x)(i, j) = work[i + n*j];
+  return 0;
+}
+
 // ---- The plastic part of the consistent tangent ----------------------------------------
 //
 // A row view of a sparse pattern: the entries of each row, sorted by column, with their
@@ -279,6 +301,8 @@ static void Load_Init() {
              new OneOperator3_< long, long, Matrice_Creuse< double > *, KN< double > * >(mumpsFactorise));
   Global.Add("mumpsSolve", "(",
              new OneOperator3_< long, long, KN< double > *, KN< double > * >(mumpsSolve));
+  Global.Add("mumpsSolveMany", "(",
+             new OneOperator3_< long, long, KNM< double > *, KNM< double > * >(mumpsSolveMany));
   Global.Add("plasticTangent", "(",
              new OneOperator4_< long, Matrice_Creuse< double > *, Matrice_Creuse< double > *, KN< double > *,
                                 KN< double > * >(plasticTangent));
