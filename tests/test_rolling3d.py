@@ -86,3 +86,34 @@ def test_the_rolling_ball_wears_the_strip_by_archards_law_and_keeps_its_plastic_
     assert metrics["wear_depth_um"] == pytest.approx(1e3 * worn["wear_mm"].max(), rel=1e-6)
     passes = pd.DataFrame(metrics["passes"])
     assert (np.diff(passes["max_equivalent_plastic_strain"]) >= 0).all() and passes["wear_depth_um"].iloc[0] > 0
+
+
+def test_the_bordered_cg_corrections_reach_the_factorised_solution(ball_rough3d_results, tmp_path, monkeypatch):
+    """The heavy ball's run takes CG corrections across active-set changes (newton.idp:
+    borderActiveSet, pcgSolve); solved again with a factorisation for every correction
+    (-pcgTol 0) it reaches the same states, to the Newton tolerance, with more
+    factorisations."""
+    name = "rough3d_heavy"
+    raw = shipped("ch3_ball_rough3d", **{"load.normal_force": "0.5 N", "load.passes": 2,
+                                         "motion.rolling_distance": "0.08 mm"})
+    raw.pop("sweep")
+    case, derived = scn.resolve(name, raw, "quick")
+    run_freefem = rolling.run_freefem
+    monkeypatch.setattr(rolling, "run_freefem",
+                        lambda script, options, log: run_freefem(script, {**options, "pcgTol": 0.0}, log))
+    rolling.solve(case, derived, tmp_path, tmp_path / "freefem.log")
+
+    def profile(run):
+        return dict(line.split() for line in (run / "solver_profile.txt").read_text().splitlines())
+    cg_run = ball_rough3d_results.path(name, "work/rolling")
+    cg, factorised = profile(cg_run), profile(tmp_path)
+    assert int(cg["border_columns"]) > 0 and int(cg["pcg_solves"]) > 0
+    assert int(factorised["pcg_solves"]) == 0
+    assert int(cg["factorisations"]) < 0.7 * int(factorised["factorisations"])
+    steps = [pd.read_csv(run / "steps.tsv", sep="\t") for run in (cg_run, tmp_path)]
+    assert len(steps[0]) == len(steps[1])
+    np.testing.assert_allclose(steps[0]["delta_mm"], steps[1]["delta_mm"], rtol=1e-7)
+    last = steps[1]["step"].iloc[-1]
+    surfaces = [pd.read_csv(run / f"surface_{last:04d}.txt", sep=r"\s+") for run in (cg_run, tmp_path)]
+    scale = surfaces[1]["uz_mm"].abs().max()
+    assert np.abs(surfaces[0]["uz_mm"] - surfaces[1]["uz_mm"]).max() < 1e-6 * scale
