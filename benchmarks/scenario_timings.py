@@ -15,8 +15,10 @@ from runin import histories  # noqa: E402
 
 
 def dofs(folder: Path) -> int | None:
-    """DOFs of the scenario's FreeFEM runs: the static solve, or the largest wear-block mesh."""
-    runs = [folder / "work" / "primary", *sorted((folder / "work" / "wear").glob("block_*/fe"))]
+    """DOFs of the scenario's FreeFEM runs: the static solve, the rolling run, or the largest
+    wear-block mesh."""
+    work = folder / "work"
+    runs = [work / "primary", work / "rolling", *sorted((work / "wear").glob("block_*/fe"))]
     found = [histories.read_info(run)["ndof"] for run in runs if (run / "info.txt").exists()]
     return max(found) if found else None
 
