@@ -4,8 +4,8 @@
 # section 2.3.4), correlation length 20 um, seed 1; a 0.3 mm track. The roughness is a strip
 # along the track, max(2 a, 60 um) to each side of the path, in the gap of a flat block
 # (runin.rolling); elements of 5 um (quick: 10 um). Not in the default run: at full
-# resolution the 5 N member meshes 110.7 k DOFs against the quick profile's 34 k, about an hour
-# for its three passes (README).
+# resolution the 5 N member meshes 110.7 k DOFs against the quick profile's 34 k, and the
+# sweep takes 39 min on 2 cores (README).
 model: rolling_contact
 dimension: 3d
 geometry:
