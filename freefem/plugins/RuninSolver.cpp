@@ -21,6 +21,8 @@
 //       returns 1 if the analysis was redone (new pattern), 0 if it was reused.
 //   long mumpsSolve(long slot, real[int] x, real[int] b)
 //       x = A^-1 b with the slot's last factorisation.
+//   long mumpsSolveMany(long slot, real[int,int] X, real[int,int] B)
+//       X = A^-1 B for all columns of B in one solve phase (the factors are read once).
 //   long plasticTangent(matrix K, matrix B, real[int] coef, real[int] trace)
 //       see its definition below.
 //
