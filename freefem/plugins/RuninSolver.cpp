@@ -135,40 +135,41 @@ long mumpsFactorise(const long &slotNo, Matrice_Creuse< double > *const &matrix,
   return same ? 0 : 1;
 }
 
-long mumpsSolve(const long &slotNo, KN< double > *const &x, KN< double > *const &b) {
+// The slot's factorisation for right-hand sides of size n (the caller `who` named in refusals).
+Slot &factorisedSlot(long slotNo, long n, const char *who) {
   auto found = slots.find(slotNo);
   if (found == slots.end() || !found->second.factorised)
-    refuse("mumpsSolve on slot " + std::to_string(slotNo) + ", which holds no factorisation");
+    refuse(std::string(who) + " on slot " + std::to_string(slotNo) + ", which holds no factorisation");
   Slot &s = found->second;
-  if (b->N() != s.id.n)
-    refuse("mumpsSolve: right-hand side of size " + std::to_string(b->N()) + " for a matrix of size " +
+  if (n != s.id.n)
+    refuse(std::string(who) + ": right-hand side of size " + std::to_string(n) + " for a matrix of size " +
            std::to_string(s.id.n));
+  return s;
+}
+
+// Overwrites the m columns of rhs (leading dimension n) with the solutions.
+void solveInPlace(Slot &s, double *rhs, long m) {
+  s.id.nrhs = m;
+  s.id.lrhs = s.id.n;
+  s.id.rhs = rhs;
+  call(s, JOB_SOLVE, "solve");
+}
+
+long mumpsSolve(const long &slotNo, KN< double > *const &x, KN< double > *const &b) {
+  Slot &s = factorisedSlot(slotNo, b->N(), "mumpsSolve");
   x->resize(s.id.n);
   *x = *b;
-  s.id.nrhs = 1;
-  s.id.lrhs = s.id.n;
-  s.id.rhs = (double *)*x;
-  call(s, JOB_SOLVE, "solve");
+  solveInPlace(s, (double *)*x, 1);
   return 0;
 }
 
-
 long mumpsSolveMany(const long &slotNo, KNM< double > *const &x, KNM< double > *const &b) {
-  auto found = slots.find(slotNo);
-  if (found == slots.end() || !found->second.factorised)
-    refuse("mumpsSolveMany on slot " + std::to_string(slotNo) + ", which holds no factorisation");
-  Slot &s = found->second;
-  if (b->N() != s.id.n)
-    refuse("mumpsSolveMany: right-hand sides of size " + std::to_string(b->N()) + " for a matrix of size " +
-           std::to_string(s.id.n));
+  Slot &s = factorisedSlot(slotNo, b->N(), "mumpsSolveMany");
   const long n = b->N(), m = b->M();
   std::vector< double > work(n*m);
   for (long j = 0; j < m; ++j)
     for (long i = 0; i < n; ++i) work[i + n*j] = (*b)(i, j);
-  s.id.nrhs = m;
-  s.id.lrhs = n;
-  s.id.rhs = work.data();
-  call(s, JOB_SOLVE, "solve");
+  solveInPlace(s, work.data(), m);
   x->resize(n, m);
   for (long j = 0; j < m; ++j)
     for (long i = 0; i < n; ++i) (*x)(i, j) = work[i + n*j];
