@@ -67,6 +67,7 @@ def test_dumped_scenario_resolves_to_the_same_case():
 def test_rolling_track_in_half_widths_becomes_the_distance_and_excludes_it():
     raw = yaml.safe_load((ROOT / "config" / "scenarios" / "ch3_rolling_smooth.yaml").read_text())
     raw.pop("sweep")
+    raw["motion"] = {"rolling_half_widths": 30}
     case, derived = scn.resolve("track", copy.deepcopy(raw), "quick")
     assert case["motion"]["rolling_distance"] == pytest.approx(30 * derived["contact_size_estimate"])
     assert "rolling_half_widths" not in case["motion"]

@@ -1,9 +1,10 @@
 # Thesis section 3.3, Table 3.3, Fig. 3.8-3.13: a rigid cylinder rolls, frictionless, three
 # passes over the hardening aluminium at constant interference omega* = 1, 3, 6, 9
 # (omega = 1.98, 5.94, 11.88, 17.82 um in the thesis), unloading between passes.
-# Assumptions: the block and hardening of ch3_repeated_static; a track of 30 contact half
-# widths per interference (the thesis rolls 15 mm, 45 to 215 half widths: SPEC allows 30 b
-# where the track middle rolls steadily; README, Method, gives the measured steadiness).
+# Assumptions: the block and hardening of ch3_repeated_static; the thesis' 15 mm track (45
+# to 215 contact half widths). A track of 30 half widths, which SPEC allows where the track
+# middle rolls steadily, leaves the middle 17 % and 40 % shallower at omega* = 6 and 3
+# (benchmarks/rolling_track_study.csv; README, Method).
 model: rolling_contact
 dimension: plane_strain
 geometry:
@@ -21,7 +22,7 @@ load:
   interference_ratio: 1
   passes: 3
 motion:
-  rolling_half_widths: 30
+  rolling_distance: 15 mm
 sweep:
   load.interference_ratio: [1, 3, 6, 9]
 reference:
