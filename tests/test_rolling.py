@@ -19,6 +19,14 @@ def test_pipeline_writes_the_rolling_results(quick_results):
     assert passes["profile_change_from_fresh_rms_um"].iloc[-1] >= passes["profile_change_rms_um"].iloc[0] * 0.99
     assert metrics["fresh_Ra_um"] == pytest.approx(0.0, abs=1e-9) and (passes["Ra_um"] >= 0).all()
     assert quick_results.path("user_rolling", "rolling.png").exists()
+    # The middle half's first and last quarters: the residual sinking of the saved profiles there.
+    fresh = profiles[profiles["pass"] == 0].set_index("x_mm")["z_um"]
+    last = profiles[(profiles["pass"] == 3) & ~profiles["loaded"]].set_index("x_mm")["z_um"]
+    sinking = fresh - last
+    quarter = 0.25 * (sinking.index.max() - sinking.index.min())
+    for key, part in (("residual_depth_first_quarter_um", sinking[sinking.index <= sinking.index.min() + quarter]),
+                      ("residual_depth_last_quarter_um", sinking[sinking.index >= sinking.index.max() - quarter])):
+        assert passes[key].iloc[-1] == pytest.approx(part.mean(), rel=0.05) and part.mean() > 0
 
 
 @pytest.mark.parametrize("ratio", [1, 9])

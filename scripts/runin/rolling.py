@@ -213,8 +213,9 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
     track (the fresh surface as pass 0, then per pass loaded with the cylinder nearest the
     middle and after lift-off; 3D: the strip, with y_mm) and the per-pass metrics: residual
     depth and profile change (rms, both against the fresh surface and the previous pass; 3D:
-    over the rolled band |y| <= a), Ra of the residual profile (3D: along the path y = 0),
-    plastic strain and its increment; over a rough strip also the lowering of its five
+    over the rolled band |y| <= a), the residual depth of the middle half's first and last
+    quarters (how steadily its middle rolled), Ra of the residual profile (3D: along the
+    path y = 0), plastic strain and its increment; over a rough strip also the lowering of its five
     highest summits in the band beyond the band's mean sinking; with wear (rolling with
     slip) the deepest wear and the band's mean wear, and in the history the revolutions (passes),
     the slid distance slip x rolled, the time rolled / V1 and the deepest wear."""
@@ -246,6 +247,8 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
         history["time_s"] = distance / case["motion"]["velocity_1"]
         history["wear_depth_um"] = np.concatenate([[0.0], 1e3 * steps["max_wear_mm"]])
     lift_offs = steps[steps["control"] == CONTROL_CODES["lift_off"]]
+    x0, x1, _ = track(case, derived)
+    eighth = 0.125 * (x1 - x0)  # the middle half's first and last quarters: how steady it rolled
     loaded_steps = middle_steps(case, derived)
     fresh = None
     profiles, per_pass = [], []
@@ -265,7 +268,10 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
             profiles.append(nodes.drop(columns=["z0_um", "z_um", "wear_um"]).assign(
                 step=step, **{"pass": int(row["cycle"])}, loaded=state, z_um=heights))
         sinking = fresh[rolled] - z[rolled]
+        along = nodes["x_mm"].to_numpy()[rolled]
         record = {"pass": int(row["cycle"]), "residual_depth_um": float(np.mean(sinking)),
+                  "residual_depth_first_quarter_um": float(np.mean(sinking[along <= x0 + 3.0 * eighth])),
+                  "residual_depth_last_quarter_um": float(np.mean(sinking[along >= x1 - 3.0 * eighth])),
                   "max_equivalent_plastic_strain": float(row["max_eq_plastic_strain"]),
                   "profile_change_rms_um": float(np.sqrt(np.mean((z - previous)[rolled] ** 2))),
                   "profile_change_from_fresh_rms_um": float(np.sqrt(np.mean((z - fresh)[rolled] ** 2))),
