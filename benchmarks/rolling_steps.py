@@ -10,6 +10,7 @@ Usage: .venv/bin/python benchmarks/rolling_steps.py [omega* ...]
 """
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 import pandas as pd
@@ -34,6 +35,21 @@ def smooth_case(ratio: float, half_widths: float, profile: str = "full", **block
     case, derived = scn.resolve("ch3_rolling_smooth", raw, profile)
     case["motion"]["rolling_distance"] = half_widths * derived["contact_size_estimate"]
     return case, derived
+
+
+def roll_pass(case: dict, derived: dict) -> tuple[dict, pd.DataFrame, pd.DataFrame, int, float]:
+    """Roll `case` (one pass) in a scratch folder: the pass's metrics (rolling.collect), the
+    solver's steps, the surface after lift-off, the DOFs and the wall time [s]."""
+    with tempfile.TemporaryDirectory() as folder:
+        run = Path(folder)
+        start = time.perf_counter()
+        rolling.solve(case, derived, run, run / "freefem.log")
+        wall = time.perf_counter() - start
+        first = rolling.collect(case, derived, run)[2]["passes"][0]
+        steps = pd.read_csv(run / "steps.tsv", sep="\t")
+        lift_off = int(steps.loc[steps["control"] == rolling.CONTROL_CODES["lift_off"], "step"].iloc[0])
+        surface = histories.read_surface(run / f"surface_{lift_off:04d}.txt")
+        return first, steps, surface, histories.read_info(run)["ndof"], wall
 
 
 def measure(ratio: float) -> dict:
