@@ -215,8 +215,8 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
     depth and profile change (rms, both against the fresh surface and the previous pass; 3D:
     over the rolled band |y| <= a), the residual depth of the middle half's first and last
     quarters (how steadily its middle rolled), Ra of the residual profile (3D: along the
-    path y = 0), plastic strain and its increment; over a rough strip also the lowering of its five
-    highest summits in the band beyond the band's mean sinking; with wear (rolling with
+    path y = 0), plastic strain and its increment; over a rough strip also the lowering of
+    its five highest summits in the band beyond the band's mean sinking; with wear (rolling with
     slip) the deepest wear and the band's mean wear, and in the history the revolutions (passes),
     the slid distance slip x rolled, the time rolled / V1 and the deepest wear."""
     steps = pd.read_csv(run_dir / "steps.tsv", sep="\t")
