@@ -2,9 +2,10 @@
 # passes over the hardening aluminium at constant interference omega* = 1, 3, 6, 9
 # (omega = 1.98, 5.94, 11.88, 17.82 um in the thesis), unloading between passes.
 # Assumptions: the block and hardening of ch3_repeated_static; the thesis' 15 mm track (52
-# to 156 contact half widths of the Hertz estimate, 45 to 215 of Table 3.3). A track of 30 half widths, which SPEC allows where the track
-# middle rolls steadily, leaves the middle 15 % and 29 % shallower at omega* = 6 and 3
-# (benchmarks/rolling_track_study.csv; README, Method).
+# to 156 contact half widths of the Hertz estimate, 45 to 215 of Table 3.3). A track of 30
+# half widths, which SPEC allows where the track middle rolls steadily, leaves the middle
+# 15 % and 29 % shallower at omega* = 6 and 3 (benchmarks/rolling_track_study.csv; README,
+# Method).
 model: rolling_contact
 dimension: plane_strain
 geometry:
