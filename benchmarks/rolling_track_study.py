@@ -67,8 +67,8 @@ def main(ratios: list[float]) -> None:
     short = table.groupby("interference_ratio")["residual_depth_um"].transform("first")
     table["change_from_30_b"] = table["residual_depth_um"] / short - 1.0
     table.to_csv(ROOT / "benchmarks" / "rolling_track_study.csv", index=False)
-    pd.concat([profile for _, profile in results]).to_csv(ROOT / "benchmarks" / "rolling_track_profiles.csv", index=False,
-                               float_format="%.6g")
+    profiles = pd.concat([profile for _, profile in results])
+    profiles.to_csv(ROOT / "benchmarks" / "rolling_track_profiles.csv", index=False, float_format="%.6g")
     with pd.option_context("display.width", 200, "display.precision", 4):
         print(table.to_string(index=False))
 

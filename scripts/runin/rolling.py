@@ -248,7 +248,7 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
         history["wear_depth_um"] = np.concatenate([[0.0], 1e3 * steps["max_wear_mm"]])
     lift_offs = steps[steps["control"] == CONTROL_CODES["lift_off"]]
     x0, x1, _ = track(case, derived)
-    eighth = 0.125 * (x1 - x0)  # the middle half's first and last quarters: how steady it rolled
+    eighth = 0.125 * (x1 - x0)  # how steadily the track's middle rolled
     loaded_steps = middle_steps(case, derived)
     fresh = None
     profiles, per_pass = [], []
@@ -257,6 +257,8 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
         if fresh is None:  # the undeformed heights of the surface nodes
             fresh = previous = nodes["z0_um"].to_numpy()
             rolled = (nodes["y_mm"].abs() <= band * (1 + 1e-9)).to_numpy() if is_3d(case) else np.ones(len(fresh), bool)
+            along = nodes["x_mm"].to_numpy()[rolled]  # the middle half's first and last quarters
+            first_quarter, last_quarter = along <= x0 + 3.0 * eighth, along >= x1 - 3.0 * eighth
             summits = highest_summits(nodes[rolled], case["mesh"]["contact_size"]) if is_3d(case) and is_rough(case) else []
             summits = summits if len(summits) else None  # none in a band too narrow for a grid summit
             line = path(nodes)
@@ -268,10 +270,9 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
             profiles.append(nodes.drop(columns=["z0_um", "z_um", "wear_um"]).assign(
                 step=step, **{"pass": int(row["cycle"])}, loaded=state, z_um=heights))
         sinking = fresh[rolled] - z[rolled]
-        along = nodes["x_mm"].to_numpy()[rolled]
         record = {"pass": int(row["cycle"]), "residual_depth_um": float(np.mean(sinking)),
-                  "residual_depth_first_quarter_um": float(np.mean(sinking[along <= x0 + 3.0 * eighth])),
-                  "residual_depth_last_quarter_um": float(np.mean(sinking[along >= x1 - 3.0 * eighth])),
+                  "residual_depth_first_quarter_um": float(np.mean(sinking[first_quarter])),
+                  "residual_depth_last_quarter_um": float(np.mean(sinking[last_quarter])),
                   "max_equivalent_plastic_strain": float(row["max_eq_plastic_strain"]),
                   "profile_change_rms_um": float(np.sqrt(np.mean((z - previous)[rolled] ** 2))),
                   "profile_change_from_fresh_rms_um": float(np.sqrt(np.mean((z - fresh)[rolled] ** 2))),
