@@ -66,10 +66,13 @@ def test_killed_run_resumes_to_the_same_numbers(quick_results, tmp_path):
 
 
 def test_killed_wear_loop_resumes_to_the_same_numbers(quick_results, tmp_path):
-    """SIGKILL the workflow in the middle of ch4_pin_hegadekatte's wear loop (after block 3),
-    start it again: completed blocks are kept, and the CSVs equal those of the uninterrupted run."""
-    name = "ch4_pin_hegadekatte"
-    command = [sys.executable, "-m", "snakemake", "--cores", "1", "--nolock", "--config", "profile=quick", BITWISE,
+    """SIGKILL the workflow in the middle of a pin's wear loop (after block 3), start it again:
+    completed blocks are kept, and the CSVs equal those of the uninterrupted run. The pin is
+    the quick fixture's frictionless twin of ch4_pin_hegadekatte (wear_half_steps), so that
+    the run is the wear loop alone, without the 3D friction solves beside it."""
+    name = "wear_half_steps"
+    command = [sys.executable, "-m", "snakemake", "--cores", "1", "--nolock", "--configfile",
+               str(quick_results.folder / "extra.yaml"), "--config", "profile=quick", BITWISE,
                f"results={tmp_path}", f"run=[{name}]"]
     process = subprocess.Popen(command, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                                stdin=subprocess.DEVNULL, start_new_session=True)
