@@ -12,6 +12,7 @@ from conftest import BITWISE, MINIMAL_SCENARIO, ROOT
 def test_quick_profile_through_the_cluster_generic_executor(quick_results, tmp_path):
     command = [sys.executable, "-m", "snakemake", "--executor", "cluster-generic",
                "--cluster-generic-submit-cmd", str(ROOT / "tests" / "local_submit.sh"), "--jobs", "2", "--nolock",
+               "--seconds-between-status-checks", "1",  # the stand-in batch system's jobs take seconds
                "-q", "--config", "profile=quick", BITWISE, f"results={tmp_path}", "run=[ch3_hertz_line]"]
     done = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, stdin=subprocess.DEVNULL)
     assert done.returncode == 0, done.stderr[-3000:]
