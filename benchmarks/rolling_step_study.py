@@ -2,15 +2,16 @@
 """Rolling increment study of ch3_rolling_smooth: how the residual depth of steadily rolled
 track depends on the rolling step (a fraction of the contact half width b).
 
-Rolls omega* = 9 one pass over 40 contact half widths (quick mesh, b/6) at each step
-fraction and writes benchmarks/rolling_step_study.csv: DOFs, rolling steps, Newton
+Rolls omega* = 9 one pass over 40 contact half widths at each step fraction, on the quick
+mesh (b/6) or with --elements N elements per half width, and writes (updates the rows of
+that mesh in) benchmarks/rolling_step_study.csv: DOFs, rolling steps, Newton
 iterations per rolling step, the residual sinking after lift-off averaged from 25 to 30 b
 after the track start (where it is lowest: past the start dent, before the end effects),
 the pipeline's residual depth (the middle half), the largest plastic strain and contact
 force, the changes against the run with half the step and the wall time. The pipeline rolls
 at 0.25 b (full profile) and 0.5 b (quick).
 
-Usage: .venv/bin/python benchmarks/rolling_step_study.py [step fraction ...]
+Usage: .venv/bin/python benchmarks/rolling_step_study.py [--elements N] [step fraction ...]
 """
 import sys
 from concurrent.futures import ProcessPoolExecutor
@@ -29,17 +30,20 @@ from runin import rolling  # noqa: E402
 FRACTIONS = (0.5, 0.25, 0.125)
 HALF_WIDTHS = 40
 WINDOW = (25.0, 30.0)  # half widths after the track start
+QUICK_ELEMENTS = 6  # the quick profile's elements per contact half width
+CSV = ROOT / "benchmarks" / "rolling_step_study.csv"
 
 
-def roll(fraction: float) -> dict:
-    case, derived = smooth_case(9.0, HALF_WIDTHS, "quick", solver={"rolling_step_fraction": fraction})
+def roll(fraction: float, elements: int = QUICK_ELEMENTS) -> dict:
+    case, derived = smooth_case(9.0, HALF_WIDTHS, "quick", solver={"rolling_step_fraction": fraction},
+                                mesh={"elements_per_contact": elements})
     b = derived["contact_size_estimate"]
     first, steps, surface, dofs, wall = roll_pass(case, derived)
     x0 = rolling.track(case, derived)[0]
     along = (surface["x_mm"].to_numpy() - x0) / b
     window = (along >= WINDOW[0]) & (along <= WINDOW[1])
     rolled = steps[(steps["control"] != rolling.CONTROL_CODES["lift_off"]) & (steps["counterface_x_mm"] != x0)]
-    return {"step_fraction": fraction, "dofs": dofs, "rolling_steps": len(rolled),
+    return {"elements_per_contact": elements, "step_fraction": fraction, "dofs": dofs, "rolling_steps": len(rolled),
             "newton_iterations_per_step": rolled["iterations"].mean(),
             "window_residual_depth_um": float(np.mean(-1e3 * surface["uy_mm"].to_numpy()[window])),
             "residual_depth_um": first["residual_depth_um"],
@@ -47,15 +51,24 @@ def roll(fraction: float) -> dict:
             "max_force_N_per_mm": rolled["force"].max(), "wall_s": wall}
 
 
-def main(fractions: list[float]) -> None:
+def main(fractions: list[float], elements: int) -> None:
     with ProcessPoolExecutor(max_workers=2) as pool:  # one FreeFEM run per core
-        table = pd.DataFrame(list(pool.map(roll, fractions))).sort_values("step_fraction", ascending=False)
+        rows = pd.DataFrame(list(pool.map(roll, fractions, [elements] * len(fractions))))
+    table = pd.read_csv(CSV) if CSV.exists() else rows.iloc[:0]
+    kept = table[~table.set_index(["elements_per_contact", "step_fraction"]).index.isin(
+        rows.set_index(["elements_per_contact", "step_fraction"]).index)]
+    table = pd.concat([kept, rows]).sort_values(["elements_per_contact", "step_fraction"], ascending=[False, False])
     for column in ("window_residual_depth_um", "residual_depth_um"):
-        table[column.replace("_um", "_change_with_half_step")] = table[column] / table[column].shift(-1) - 1.0
-    table.to_csv(ROOT / "benchmarks" / "rolling_step_study.csv", index=False)
+        change = table[column] / table.groupby("elements_per_contact")[column].shift(-1) - 1.0
+        table[column.replace("_um", "_change_with_half_step")] = change
+    table.to_csv(CSV, index=False)
     with pd.option_context("display.width", 200, "display.precision", 4):
         print(table.to_string(index=False))
 
 
 if __name__ == "__main__":
-    main([float(f) for f in sys.argv[1:]] or list(FRACTIONS))
+    arguments = sys.argv[1:]
+    mesh = QUICK_ELEMENTS
+    if arguments[:1] == ["--elements"]:
+        mesh, arguments = int(arguments[1]), arguments[2:]
+    main([float(f) for f in arguments] or list(FRACTIONS), mesh)
