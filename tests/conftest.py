@@ -200,7 +200,9 @@ def ball_rough3d_results(tmp_path_factory) -> Results:
 
 @pytest.fixture(scope="session")
 def full_results(tmp_path_factory) -> Results:
-    """The validation scenarios at their default (full) resolution."""
+    """The validation scenarios at their default (full) resolution, with the workflow's default
+    direct solver (MUMPS): the solver users run, and no test here compares runs to the last bit."""
     folder = tmp_path_factory.mktemp("full")
     return _checked_run(folder, ["ch3_hertz_line", "ch3_critical_line", "val_sphere_on_flat",
-                                 "val_sphere_on_flat_3d", "val_pin_on_flat", "val_kogut_etsion"], "full")
+                                 "val_sphere_on_flat_3d", "val_pin_on_flat", "val_kogut_etsion"], "full",
+                        bitwise=False)
