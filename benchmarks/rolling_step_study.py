@@ -13,6 +13,7 @@ at 0.25 b (full profile) and 0.5 b (quick).
 
 Usage: .venv/bin/python benchmarks/rolling_step_study.py [--elements N] [step fraction ...]
 """
+import argparse
 import sys
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
@@ -57,7 +58,7 @@ def main(fractions: list[float], elements: int) -> None:
     table = pd.read_csv(CSV) if CSV.exists() else rows.iloc[:0]
     kept = table[~table.set_index(["elements_per_contact", "step_fraction"]).index.isin(
         rows.set_index(["elements_per_contact", "step_fraction"]).index)]
-    table = pd.concat([kept, rows]).sort_values(["elements_per_contact", "step_fraction"], ascending=[False, False])
+    table = pd.concat([kept, rows], ignore_index=True).sort_values(["elements_per_contact", "step_fraction"], ascending=[False, False])
     for column in ("window_residual_depth_um", "residual_depth_um"):
         change = table[column] / table.groupby("elements_per_contact")[column].shift(-1) - 1.0
         table[column.replace("_um", "_change_with_half_step")] = change
@@ -67,8 +68,9 @@ def main(fractions: list[float], elements: int) -> None:
 
 
 if __name__ == "__main__":
-    arguments = sys.argv[1:]
-    mesh = QUICK_ELEMENTS
-    if arguments[:1] == ["--elements"]:
-        mesh, arguments = int(arguments[1]), arguments[2:]
-    main([float(f) for f in arguments] or list(FRACTIONS), mesh)
+    parser = argparse.ArgumentParser(description="Rolling increment study of ch3_rolling_smooth.")
+    parser.add_argument("fractions", nargs="*", type=float, default=list(FRACTIONS),
+                        help="rolling steps, fractions of the contact half width")
+    parser.add_argument("--elements", type=int, default=QUICK_ELEMENTS, help="elements per contact half width")
+    options = parser.parse_args()
+    main(options.fractions, options.elements)
