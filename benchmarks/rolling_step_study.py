@@ -16,6 +16,7 @@ Usage: .venv/bin/python benchmarks/rolling_step_study.py [--elements N] [step fr
 import argparse
 import sys
 from concurrent.futures import ProcessPoolExecutor
+from itertools import repeat
 from pathlib import Path
 
 import numpy as np
@@ -54,11 +55,10 @@ def roll(fraction: float, elements: int = QUICK_ELEMENTS) -> dict:
 
 def main(fractions: list[float], elements: int) -> None:
     with ProcessPoolExecutor(max_workers=2) as pool:  # one FreeFEM run per core
-        rows = pd.DataFrame(list(pool.map(roll, fractions, [elements] * len(fractions))))
-    table = pd.read_csv(CSV) if CSV.exists() else rows.iloc[:0]
-    kept = table[~table.set_index(["elements_per_contact", "step_fraction"]).index.isin(
-        rows.set_index(["elements_per_contact", "step_fraction"]).index)]
-    table = pd.concat([kept, rows], ignore_index=True).sort_values(["elements_per_contact", "step_fraction"], ascending=[False, False])
+        rows = pd.DataFrame(list(pool.map(roll, fractions, repeat(elements, len(fractions)))))
+    key = ["elements_per_contact", "step_fraction"]
+    table = pd.concat([pd.read_csv(CSV), rows], ignore_index=True) if CSV.exists() else rows
+    table = table.drop_duplicates(key, keep="last").sort_values(key, ascending=False)  # this run's rows win
     for column in ("window_residual_depth_um", "residual_depth_um"):
         change = table[column] / table.groupby("elements_per_contact")[column].shift(-1) - 1.0
         table[column.replace("_um", "_change_with_half_step")] = change
