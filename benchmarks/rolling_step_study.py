@@ -8,8 +8,8 @@ that mesh in) benchmarks/rolling_step_study.csv: DOFs, rolling steps, Newton
 iterations per rolling step, the residual sinking after lift-off averaged from 25 to 30 b
 after the track start (where it is lowest: past the start dent, before the end effects),
 the pipeline's residual depth (the middle half), the largest plastic strain and contact
-force, the changes against the run with half the step and the wall time. The pipeline rolls
-at 0.25 b (full profile) and 0.5 b (quick).
+force, the changes against the run with half the step and the wall time. ch3_rolling_smooth
+rolls at 0.0625 b on b/4 (full profile) and at 0.5 b on b/6 (quick).
 
 Usage: .venv/bin/python benchmarks/rolling_step_study.py [--elements N] [step fraction ...]
 """

@@ -27,11 +27,13 @@ HALF_WIDTHS = 24
 
 def smooth_case(ratio: float, half_widths: float, profile: str = "full", **blocks) -> tuple[dict, dict]:
     """(case, derived) of ch3_rolling_smooth at omega* = `ratio`, one pass over `half_widths`
-    contact half widths; `blocks` replace whole scenario blocks (mesh=..., solver=...)."""
+    contact half widths; `blocks` replace whole scenario blocks (mesh=..., solver=...), and
+    the scenario's quick overrides of those blocks with them."""
     raw = yaml.safe_load((ROOT / "config" / "scenarios" / "ch3_rolling_smooth.yaml").read_text())
     raw.pop("sweep")
     raw["load"].update(interference_ratio=ratio, passes=1)
     raw.update(blocks)
+    raw["quick"] = {key: value for key, value in raw.get("quick", {}).items() if key.split(".")[0] not in blocks}
     case, derived = scn.resolve("ch3_rolling_smooth", raw, profile)
     case["motion"]["rolling_distance"] = half_widths * derived["contact_size_estimate"]
     return case, derived

@@ -77,6 +77,7 @@ def test_force_controlled_rolling_converges_where_the_translated_start_cycles(tm
     from runin import rolling
     raw = yaml.safe_load((scn.ROOT / "config" / "scenarios" / "ch3_rolling_smooth.yaml").read_text())
     raw.pop("sweep")
+    raw.pop("quick")  # this test's own mesh and step
     raw["load"] = {"normal_force": "350 N/mm", "passes": 1}
     raw["mesh"] = {"elements_per_contact": 4}
     raw["solver"] = {"rolling_step_fraction": 0.5}

@@ -24,6 +24,17 @@ load:
   passes: 3
 motion:
   rolling_distance: 15 mm
+# Full resolution: 4 elements per contact half width b and rolling steps of b/16. The step,
+# not the mesh, sets the residual depth (benchmarks/rolling_step_study.csv, omega* = 9): at
+# b/16, halving the step changes it by 1.5-1.8 % and the b/4 mesh is within 1 % of b/6; the
+# profile default step of b/4 leaves it 8-10 % shallow. Quick: b/6 and steps of b/2.
+mesh:
+  elements_per_contact: 4
+solver:
+  rolling_step_fraction: 0.0625
+quick:
+  mesh.elements_per_contact: 6
+  solver.rolling_step_fraction: 0.5
 sweep:
   load.interference_ratio: [1, 3, 6, 9]
 reference:
