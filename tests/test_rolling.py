@@ -19,6 +19,13 @@ def test_pipeline_writes_the_rolling_results(quick_results):
     assert passes["profile_change_from_fresh_rms_um"].iloc[-1] >= passes["profile_change_rms_um"].iloc[0] * 0.99
     assert metrics["fresh_Ra_um"] == pytest.approx(0.0, abs=1e-9) and (passes["Ra_um"] >= 0).all()
     assert quick_results.path("user_rolling", "rolling.png").exists()
+    # The reported step: the scenario's fraction of the contact half width, and the
+    # counterface's move between the rolling steps of the history.
+    case = scn.load_resolved(quick_results.path("user_rolling", "resolved.yaml"))[1]
+    assert metrics["rolling_step_to_contact_half_width"] == pytest.approx(case["solver"]["rolling_step_fraction"])
+    history = pd.read_csv(quick_results.path("user_rolling", "history.csv"))
+    moves = history.groupby("pass")["counterface_x_mm"].diff().abs()
+    assert moves[moves > 0].median() == pytest.approx(metrics["rolling_step_mm"], rel=1e-9)
     # The middle half's first and last quarters: the residual sinking of the saved profiles there.
     fresh = profiles[profiles["pass"] == 0].set_index("x_mm")["z_um"]
     last = profiles[(profiles["pass"] == 3) & ~profiles["loaded"]].set_index("x_mm")["z_um"]

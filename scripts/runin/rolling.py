@@ -218,7 +218,8 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
     path y = 0), plastic strain and its increment; over a rough strip also the lowering of
     its five highest summits in the band beyond the band's mean sinking; with wear (rolling with
     slip) the deepest wear and the band's mean wear, and in the history the revolutions (passes),
-    the slid distance slip x rolled, the time rolled / V1 and the deepest wear."""
+    the slid distance slip x rolled, the time rolled / V1 and the deepest wear; and the rolling
+    step [mm]."""
     steps = pd.read_csv(run_dir / "steps.tsv", sep="\t")
     history = pd.DataFrame({
         "step": steps["step"], "pass": steps["cycle"], "counterface_x_mm": steps["counterface_x_mm"],
@@ -247,7 +248,7 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
         history["time_s"] = distance / case["motion"]["velocity_1"]
         history["wear_depth_um"] = np.concatenate([[0.0], 1e3 * steps["max_wear_mm"]])
     lift_offs = steps[steps["control"] == CONTROL_CODES["lift_off"]]
-    x0, x1, _ = track(case, derived)
+    x0, x1, dx = track(case, derived)
     eighth = 0.125 * (x1 - x0)  # how steadily the track's middle rolled
     loaded_steps = middle_steps(case, derived)
     fresh = None
@@ -301,4 +302,4 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
     columns = ["step", "pass", "loaded", "x_mm"] + (["y_mm"] if is_3d(case) else []) + ["z_um"]
     return history.drop(columns="loaded"), pd.concat(profiles, ignore_index=True)[columns], {
         "passes": table.to_dict(orient="records"), "fresh_Ra_um": ra(line["x_mm"].to_numpy(), fresh[line.index]),
-        "dofs": info["ndof"], **extra}
+        "dofs": info["ndof"], "rolling_step_mm": dx, **extra}

@@ -107,6 +107,8 @@ def rolling_metrics(case: dict, derived: dict, per_pass: dict, ratio: float = 0.
                "residual_depth_um": final["residual_depth_um"], "dofs": per_pass["dofs"],
                "fresh_Ra_um": per_pass["fresh_Ra_um"], "Ra_um": final["Ra_um"],
                "contact_half_width_estimate_mm": derived["contact_size_estimate"],
+               "rolling_step_mm": per_pass["rolling_step_mm"],
+               "rolling_step_to_contact_half_width": per_pass["rolling_step_mm"] / derived["contact_size_estimate"],
                "running_in": verdicts, "running_in_criterion": "plastic_strain_increment",
                "running_in_end": verdicts["plastic_strain_increment"], "running_in_unit": "passes",
                "running_in_ratio": ratio}
