@@ -24,10 +24,10 @@ load:
   passes: 3
 motion:
   rolling_distance: 15 mm
-# Full resolution: 4 elements per contact half width b and rolling steps of b/16. The step,
-# not the mesh, sets the residual depth (benchmarks/rolling_step_study.csv, omega* = 9): at
-# b/16, halving the step changes it by 1.5-1.8 % and the b/4 mesh is within 1 % of b/6; the
-# profile default step of b/4 leaves it 8-10 % shallow. Quick: b/6 and steps of b/2.
+# Full resolution: 4 elements per contact half width b and rolling steps of 0.0625 b. The
+# step, not the mesh, sets the residual depth (benchmarks/rolling_step_study.csv, omega* = 9):
+# at 0.0625 b on b/4, halving the step changes it by 0.9-1.1 %, and b/4 is within 1 % of b/6;
+# the profile default step of 0.25 b leaves it 10-12 % shallow. Quick: b/6, steps of 0.5 b.
 mesh:
   elements_per_contact: 4
 solver:
