@@ -25,16 +25,21 @@ from runin import scenario as scn  # noqa: E402
 HALF_WIDTHS = 24
 
 
-def smooth_case(ratio: float, half_widths: float, profile: str = "full", **blocks) -> tuple[dict, dict]:
-    """(case, derived) of ch3_rolling_smooth at omega* = `ratio`, one pass over `half_widths`
-    contact half widths; `blocks` replace whole scenario blocks (mesh=..., solver=...), and
-    the scenario's quick overrides of those blocks with them."""
-    raw = yaml.safe_load((ROOT / "config" / "scenarios" / "ch3_rolling_smooth.yaml").read_text())
+def scenario_case(name: str, ratio: float, profile: str = "full", **blocks) -> tuple[dict, dict]:
+    """(case, derived) of the rolling scenario `name` at omega* = `ratio`, one pass; `blocks`
+    replace whole scenario blocks (mesh=..., solver=...), and the scenario's quick overrides
+    of those blocks with them."""
+    raw = yaml.safe_load((ROOT / "config" / "scenarios" / f"{name}.yaml").read_text())
     raw.pop("sweep")
     raw["load"].update(interference_ratio=ratio, passes=1)
     raw.update(blocks)
     raw["quick"] = {key: value for key, value in raw.get("quick", {}).items() if key.split(".")[0] not in blocks}
-    case, derived = scn.resolve("ch3_rolling_smooth", raw, profile)
+    return scn.resolve(name, raw, profile)
+
+
+def smooth_case(ratio: float, half_widths: float, profile: str = "full", **blocks) -> tuple[dict, dict]:
+    """scenario_case of ch3_rolling_smooth over a track of `half_widths` contact half widths."""
+    case, derived = scenario_case("ch3_rolling_smooth", ratio, profile, **blocks)
     case["motion"]["rolling_distance"] = half_widths * derived["contact_size_estimate"]
     return case, derived
 
