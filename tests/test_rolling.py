@@ -1,6 +1,7 @@
 """Rolling contact through the workflow (user_rolling: runin.checks.johnson_case at
 p0 = 3.6 k, between first yield and shakedown), and the rough block of ch3_rolling_rough2d
-(its mesh, and the thesis' trends on a coarsened run: rough_rolling2d_results).
+(its mesh, the thesis' trends on a coarsened run: rough_rolling2d_results, and the cutback
+of a step whose active set cycles).
 Johnson's three regimes are model checks (tests/test_model_checks.py)."""
 import numpy as np
 import pandas as pd
@@ -98,3 +99,28 @@ def test_force_controlled_rolling_converges_where_the_translated_start_cycles(tm
     assert len(rolled) >= 12 and np.abs(rolled["force"] / 350.0 - 1.0).max() < 1e-8
     profile = dict(line.split() for line in (tmp_path / "solver_profile.txt").read_text().splitlines())
     assert int(profile["translated_starts_abandoned"]) <= 3
+
+
+def test_a_step_whose_active_set_cycles_is_cut_back_to_the_result_of_a_finer_step(tmp_path):
+    """ch3_rolling_rough2d at omega* = 9 on 3 elements per asperity contact, one pass: in
+    steps of half a contact half width the active set of one step cycles as the contact
+    jumps between asperities (no convergence within 60 iterations); the program solves that
+    step in two substeps (program.idp, cutBack) and the pass ends as it does in steps of a
+    quarter, which need no cutback: the same residual depth and profile change."""
+    from runin import rolling
+    raw = yaml.safe_load((scn.ROOT / "config" / "scenarios" / "ch3_rolling_rough2d.yaml").read_text())
+    raw.pop("sweep")
+    raw["load"].update(interference_ratio=9, passes=1)
+    raw["mesh"] = {"elements_per_contact": 3}
+    passes, cut = {}, {}
+    for fraction in (0.5, 0.25):
+        raw["solver"] = {"rolling_step_fraction": fraction}
+        case, derived = scn.resolve("rough_cutback", raw, "quick")
+        run = tmp_path / str(fraction)
+        rolling.solve(case, derived, run, run / "freefem.log")
+        passes[fraction] = rolling.collect(case, derived, run)[2]["passes"][0]
+        profile = dict(line.split() for line in (run / "solver_profile.txt").read_text().splitlines())
+        cut[fraction] = int(profile["cut_back_steps"])
+    assert cut == {0.5: 1, 0.25: 0}
+    for key in ("residual_depth_um", "profile_change_from_fresh_rms_um"):
+        assert passes[0.5][key] == pytest.approx(passes[0.25][key], rel=0.005)
