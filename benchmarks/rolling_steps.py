@@ -25,13 +25,13 @@ from runin import scenario as scn  # noqa: E402
 HALF_WIDTHS = 24
 
 
-def scenario_case(name: str, ratio: float, profile: str = "full", **blocks) -> tuple[dict, dict]:
-    """(case, derived) of the rolling scenario `name` at omega* = `ratio`, one pass; `blocks`
-    replace whole scenario blocks (mesh=..., solver=...), and the scenario's quick overrides
-    of those blocks with them."""
+def scenario_case(name: str, load: dict, profile: str = "full", **blocks) -> tuple[dict, dict]:
+    """(case, derived) of the rolling scenario `name` under `load` (its load block's keys,
+    such as interference_ratio), one pass; `blocks` replace whole scenario blocks (mesh=...,
+    solver=...), and the scenario's quick overrides of those blocks with them."""
     raw = yaml.safe_load((ROOT / "config" / "scenarios" / f"{name}.yaml").read_text())
     raw.pop("sweep")
-    raw["load"].update(interference_ratio=ratio, passes=1)
+    raw["load"].update(load, passes=1)
     raw.update(blocks)
     raw["quick"] = {key: value for key, value in raw.get("quick", {}).items() if key.split(".")[0] not in blocks}
     return scn.resolve(name, raw, profile)
@@ -39,7 +39,7 @@ def scenario_case(name: str, ratio: float, profile: str = "full", **blocks) -> t
 
 def smooth_case(ratio: float, half_widths: float, profile: str = "full", **blocks) -> tuple[dict, dict]:
     """scenario_case of ch3_rolling_smooth over a track of `half_widths` contact half widths."""
-    case, derived = scenario_case("ch3_rolling_smooth", ratio, profile, **blocks)
+    case, derived = scenario_case("ch3_rolling_smooth", {"interference_ratio": ratio}, profile, **blocks)
     case["motion"]["rolling_distance"] = half_widths * derived["contact_size_estimate"]
     return case, derived
 
