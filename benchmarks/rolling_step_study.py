@@ -11,9 +11,10 @@ contact; in 3D, of the Hertz radius a).
   from valley to valley over the middle asperity: the sinking of that asperity's summit, the
   pipeline's residual depth and the rms change from the fresh profile;
   benchmarks/rolling_step_study_rough2d.csv.
-- ch3_ball_rough3d: 5 N (or --force) rolls one pass over its own track: the pipeline's
-  residual depth of the band |y| <= a, the rms change from the fresh strip and the lowering
-  of the five highest summits beyond the band's; benchmarks/rolling_step_study_rough3d.csv.
+- ch3_ball_rough3d, ch3_jamari_mild_steel: 5 N (or --force) rolls one pass over the
+  scenario's track, at steps below one element too: the pipeline's residual depth of the
+  band |y| <= a, the rms change from the fresh strip and the lowering of the five highest
+  summits beyond the band's; benchmarks/rolling_step_study_rough3d.csv, _jamari.csv.
 2D runs are on the quick mesh (b/6) or --elements N per b, 3D runs on the mesh of --profile
 (full: 5 um elements). The table gets (updates the rows of that mesh and load) DOFs, rolling
 steps, Newton iterations per rolling step, those depths, the largest plastic strain and
@@ -44,7 +45,9 @@ HALF_WIDTHS = 40
 WINDOW = (25.0, 30.0)  # half widths after the track start
 QUICK_ELEMENTS = 6  # the quick profile's elements per contact half width
 SCENARIOS = {"ch3_rolling_smooth": "rolling_step_study.csv", "ch3_rolling_rough2d": "rolling_step_study_rough2d.csv",
-             "ch3_ball_rough3d": "rolling_step_study_rough3d.csv"}
+             "ch3_ball_rough3d": "rolling_step_study_rough3d.csv",
+             "ch3_jamari_mild_steel": "rolling_step_study_jamari.csv"}
+THREE_D = ("ch3_ball_rough3d", "ch3_jamari_mild_steel")
 DEPTHS = ("window_residual_depth_um", "summit_sinking_um", "residual_depth_um", "profile_change_from_fresh_rms_um",
           "summit_lowering_um")
 
@@ -54,7 +57,8 @@ def roll(fraction: float, scenario: str, load: float, mesh: int | str) -> dict:
     omega* = `load` (3D: `load` newtons), on `mesh` elements per contact half width (3D: the
     mesh of profile `mesh`): the study's row."""
     solver = {"rolling_step_fraction": fraction}
-    if scenario == "ch3_ball_rough3d":
+    if scenario in THREE_D:  # steps below one element too, so that a step can be halved
+        solver["rolling_step_min_elements"] = 0
         row = {"normal_force_N": load, "profile": mesh}
         case, derived = scenario_case(scenario, {"normal_force": f"{load} N"}, mesh, solver=solver)
     else:
@@ -113,6 +117,6 @@ if __name__ == "__main__":
     parser.add_argument("--elements", type=int, default=QUICK_ELEMENTS, help="elements per contact half width (2D)")
     parser.add_argument("--profile", choices=("quick", "full"), default="full", help="the mesh's profile (3D)")
     options = parser.parse_args()
-    three_d = options.scenario == "ch3_ball_rough3d"
+    three_d = options.scenario in THREE_D
     main(options.fractions, options.scenario, options.force if three_d else options.ratio,
          options.profile if three_d else options.elements)

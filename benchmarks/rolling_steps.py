@@ -30,7 +30,7 @@ def scenario_case(name: str, load: dict, profile: str = "full", **blocks) -> tup
     such as interference_ratio), one pass; `blocks` replace whole scenario blocks (mesh=...,
     solver=...), and the scenario's quick overrides of those blocks with them."""
     raw = yaml.safe_load((ROOT / "config" / "scenarios" / f"{name}.yaml").read_text())
-    raw.pop("sweep")
+    raw.pop("sweep", None)
     raw["load"].update(load, passes=1)
     raw.update(blocks)
     raw["quick"] = {key: value for key, value in raw.get("quick", {}).items() if key.split(".")[0] not in blocks}

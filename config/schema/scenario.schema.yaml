@@ -204,6 +204,8 @@ properties:
       increment_fraction: {type: number, exclusiveMinimum: 0, maximum: 1}
       # Rolling: the counterface advances by this fraction of the contact half width per step.
       rolling_step_fraction: {type: number, exclusiveMinimum: 0}
+      # 3D rolling: the step is at least this many fine-zone elements (default 1; 0: none).
+      rolling_step_min_elements: {type: number, minimum: 0}
       # Statistical surfaces: number of height classes of the Gaussian over +-6 Rq.
       height_classes: {type: integer, minimum: 50}
       # EHL line-contact reference solve: grid nodes, inlet and outlet in Hertz half widths.

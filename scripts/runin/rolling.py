@@ -39,11 +39,12 @@ def is_3d(case: dict) -> bool:
 
 def track(case: dict, derived: dict) -> tuple[float, float, float]:
     """Start and end of the rolled track, centred on the block, and the increment [mm]
-    (rolling_step_fraction of the contact size; in 3D at least one element)."""
+    (rolling_step_fraction of the contact size; in 3D at least rolling_step_min_elements
+    elements)."""
     length = case["motion"]["rolling_distance"]
     step = case["solver"]["rolling_step_fraction"] * derived["contact_size_estimate"]
     if is_3d(case):
-        step = max(step, case["mesh"]["contact_size"])
+        step = max(step, case["solver"]["rolling_step_min_elements"] * case["mesh"]["contact_size"])
     return -0.5 * length, 0.5 * length, step
 
 

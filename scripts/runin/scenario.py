@@ -551,7 +551,8 @@ def _rolling3d_defaults(name: str, case: dict, profile: str) -> dict:
     max(2 a, 3 correlation lengths), a zone 4 elements deep graded at 0.3. Smooth: the
     static contact's elements per contact over 1.5 a. The block reaches 20 a (at least 4
     strip half widths) beyond the zone on every side, as deep. Rolling step:
-    rolling_step_fraction a, at least one element. Ramps of 4 load steps (quick 2)."""
+    rolling_step_fraction a, at least rolling_step_min_elements (default one) elements. Ramps
+    of 4 load steps (quick 2)."""
     spec = case.get("roughness", "none")
     if is_rough(case) and (spec["kind"] != "synthetic" or "correlation_length" not in spec):
         raise ScenarioError(name, "roughness", spec, "not implemented in this version: a 3D rolling block carries a "
@@ -590,6 +591,7 @@ def _rolling3d_defaults(name: str, case: dict, profile: str) -> dict:
     if "far_size" not in given:
         mesh["far_size"] = geometry["width"] / 4.0
     solver.setdefault("rolling_step_fraction", PROFILES[profile]["rolling_step_fraction"])
+    solver.setdefault("rolling_step_min_elements", 1.0)
     if "output.depth_line" not in given:
         case["output"]["depth_line"] = min(4.0 * a, 0.9 * geometry["depth"])
     return derived
