@@ -101,26 +101,31 @@ def test_force_controlled_rolling_converges_where_the_translated_start_cycles(tm
     assert int(profile["translated_starts_abandoned"]) <= 3
 
 
+def _roll_rough_row(fraction: float, folder) -> tuple[dict, int]:
+    """ch3_rolling_rough2d at omega* = 9 on 3 elements per asperity contact, one pass in steps
+    of `fraction` contact half widths, in `folder`: the pass's metrics, the steps cut back."""
+    from runin import rolling
+    raw = yaml.safe_load((scn.ROOT / "config" / "scenarios" / "ch3_rolling_rough2d.yaml").read_text())
+    raw.pop("sweep")
+    raw["load"].update(interference_ratio=9, passes=1)
+    raw.update(mesh={"elements_per_contact": 3}, solver={"rolling_step_fraction": fraction})
+    case, derived = scn.resolve("rough_cutback", raw, "quick")
+    rolling.solve(case, derived, folder, folder / "freefem.log")
+    profile = dict(line.split() for line in (folder / "solver_profile.txt").read_text().splitlines())
+    return rolling.collect(case, derived, folder)[2]["passes"][0], int(profile["cut_back_steps"])
+
+
 def test_a_step_whose_active_set_cycles_is_cut_back_to_the_result_of_a_finer_step(tmp_path):
     """ch3_rolling_rough2d at omega* = 9 on 3 elements per asperity contact, one pass: in
     steps of half a contact half width the active set of one step cycles as the contact
     jumps between asperities (no convergence within 60 iterations); the program solves that
     step in two substeps (program.idp, cutBack) and the pass ends as it does in steps of a
     quarter, which need no cutback: the same residual depth and profile change."""
-    from runin import rolling
-    raw = yaml.safe_load((scn.ROOT / "config" / "scenarios" / "ch3_rolling_rough2d.yaml").read_text())
-    raw.pop("sweep")
-    raw["load"].update(interference_ratio=9, passes=1)
-    raw["mesh"] = {"elements_per_contact": 3}
-    passes, cut = {}, {}
-    for fraction in (0.5, 0.25):
-        raw["solver"] = {"rolling_step_fraction": fraction}
-        case, derived = scn.resolve("rough_cutback", raw, "quick")
-        run = tmp_path / str(fraction)
-        rolling.solve(case, derived, run, run / "freefem.log")
-        passes[fraction] = rolling.collect(case, derived, run)[2]["passes"][0]
-        profile = dict(line.split() for line in (run / "solver_profile.txt").read_text().splitlines())
-        cut[fraction] = int(profile["cut_back_steps"])
-    assert cut == {0.5: 1, 0.25: 0}
+    from concurrent.futures import ProcessPoolExecutor
+    fractions = (0.5, 0.25)
+    with ProcessPoolExecutor(max_workers=2) as pool:  # one FreeFEM run per core
+        (coarse, cut_coarse), (fine, cut_fine) = pool.map(_roll_rough_row, fractions,
+                                                          [tmp_path / str(f) for f in fractions])
+    assert (cut_coarse, cut_fine) == (1, 0)
     for key in ("residual_depth_um", "profile_change_from_fresh_rms_um"):
-        assert passes[0.5][key] == pytest.approx(passes[0.25][key], rel=0.005)
+        assert coarse[key] == pytest.approx(fine[key], rel=0.005)
