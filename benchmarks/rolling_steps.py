@@ -65,13 +65,13 @@ def measure(ratio: float) -> dict:
         run = Path(folder)
         timing = rolling.solve(case, derived, run, run / "freefem.log")
         steps = pd.read_csv(run / "steps.tsv", sep="\t")
-        profile = dict(line.split() for line in (run / "solver_profile.txt").read_text().splitlines())
+        profile = histories.read_solver_profile(run)
         info = histories.read_info(run)
     moving = steps[(steps["control"] != 2) & (steps["counterface_x_mm"] != steps["counterface_x_mm"].iloc[0])]
     row = {"interference_ratio": ratio, "dofs": info["ndof"], "rolling_steps": len(moving),
            "seconds_per_rolling_step": moving["seconds"].mean(), "max_seconds_per_step": moving["seconds"].max(),
            "newton_iterations_per_step": moving["iterations"].mean(), "freefem_s": timing["freefem"]}
-    row.update({key: float(value) for key, value in profile.items()})
+    row.update(profile)
     return row
 
 

@@ -8,6 +8,7 @@ import pandas as pd
 import pytest
 import yaml
 
+from runin import histories
 from runin import scenario as scn
 
 
@@ -97,7 +98,7 @@ def test_force_controlled_rolling_converges_where_the_translated_start_cycles(tm
     assert len(steps) == len(rolling.program(case, derived))
     rolled = loaded[loaded["counterface_x_mm"] != loaded["counterface_x_mm"].iloc[0]]
     assert len(rolled) >= 12 and np.abs(rolled["force"] / 350.0 - 1.0).max() < 1e-8
-    profile = dict(line.split() for line in (tmp_path / "solver_profile.txt").read_text().splitlines())
+    profile = histories.read_solver_profile(tmp_path)
     assert int(profile["translated_starts_abandoned"]) <= 3
 
 
@@ -111,7 +112,7 @@ def _roll_rough_row(fraction: float, folder) -> tuple[dict, int]:
     raw.update(mesh={"elements_per_contact": 3}, solver={"rolling_step_fraction": fraction})
     case, derived = scn.resolve("rough_cutback", raw, "quick")
     rolling.solve(case, derived, folder, folder / "freefem.log")
-    profile = dict(line.split() for line in (folder / "solver_profile.txt").read_text().splitlines())
+    profile = histories.read_solver_profile(folder)
     return rolling.collect(case, derived, folder)[2]["passes"][0], int(profile["cut_back_steps"])
 
 

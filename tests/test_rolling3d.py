@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 
 from conftest import shipped
-from runin import rolling
+from runin import histories, rolling
 from runin import scenario as scn
 
 
@@ -88,11 +88,6 @@ def test_the_rolling_ball_wears_the_strip_by_archards_law_and_keeps_its_plastic_
     assert (np.diff(passes["max_equivalent_plastic_strain"]) >= 0).all() and passes["wear_depth_um"].iloc[0] > 0
 
 
-def _solver_profile(run) -> dict:
-    """The counters and CPU seconds of a FreeFEM run's solver_profile.txt, as text."""
-    return dict(line.split() for line in (run / "solver_profile.txt").read_text().splitlines())
-
-
 def test_the_bordered_cg_corrections_reach_the_factorised_solution(ball_rough3d_results, tmp_path, monkeypatch):
     """The heavy ball's run takes CG corrections across active-set changes (newton.idp:
     borderActiveSet, pcgSolve); solved again with a factorisation for every correction
@@ -108,7 +103,7 @@ def test_the_bordered_cg_corrections_reach_the_factorised_solution(ball_rough3d_
                         lambda script, options, log: run_freefem(script, {**options, "pcgTol": 0.0}, log))
     rolling.solve(case, derived, tmp_path, tmp_path / "freefem.log")
     cg_run = ball_rough3d_results.path(name, "work/rolling")
-    cg, factorised = _solver_profile(cg_run), _solver_profile(tmp_path)
+    cg, factorised = histories.read_solver_profile(cg_run), histories.read_solver_profile(tmp_path)
     assert int(cg["border_columns"]) > 0 and int(cg["pcg_solves"]) > 0
     assert int(factorised["pcg_solves"]) == 0
     assert int(cg["factorisations"]) < 0.7 * int(factorised["factorisations"])

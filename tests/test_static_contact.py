@@ -6,7 +6,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from runin import analytic
+from runin import analytic, histories
 
 CONTRACT_HISTORY = {"step", "pass", "interference_um", "max_pressure_MPa", "mean_pressure_MPa",
                     "max_von_mises_MPa", "max_equivalent_plastic_strain", "residual_depth_um"}
@@ -160,7 +160,7 @@ def test_the_forces_and_the_tangent_from_the_strain_matrices_are_the_assembled_o
                                  tmp_path / "program.txt")
     options = static_contact.solver_options(case, derived, tmp_path) | {"checkForces": 1, "checkTangent": 1, "vtk": 0}
     run_freefem(static_contact.solver_script(case), options, tmp_path / "freefem.log")
-    profile = dict(line.split() for line in (tmp_path / "solver_profile.txt").read_text().splitlines())
+    profile = histories.read_solver_profile(tmp_path)
     steps = pd.read_csv(tmp_path / "steps.tsv", sep="\t")
     assert steps["max_eq_plastic_strain"].max() > 1e-3
     assert float(profile["stress_forces_gap"]) < 1e-12

@@ -33,6 +33,13 @@ def read_info(run_dir: Path) -> dict:
             (line.split() for line in (Path(run_dir) / "info.txt").read_text().splitlines())}
 
 
+def read_solver_profile(run_dir: Path) -> dict[str, float]:
+    """The solver's solver_profile.txt: its counters (return maps, factorisations, steps cut
+    back, ...) and CPU seconds, by name."""
+    return {key: float(value) for key, value in
+            (line.split() for line in (Path(run_dir) / "solver_profile.txt").read_text().splitlines())}
+
+
 def read_surfaces(run_dir: Path) -> dict[int, pd.DataFrame]:
     """Every step's surface file of a run, by step number, read once."""
     steps = pd.read_csv(Path(run_dir) / "steps.tsv", sep="\t")["step"]
