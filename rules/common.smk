@@ -17,6 +17,7 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
 os.environ["RUNIN_DIRECT_SOLVER"] = config.get("direct_solver", "mumps")
 sys.path.insert(0, str(ROOT / "scripts"))
 
+from runin import jobs  # noqa: E402
 from runin import scenario as scn  # noqa: E402
 
 RESULTS = config["results"]

@@ -14,8 +14,8 @@ rule giwm:
     resources:
         mem_mb=500,
         runtime=5,
-    script:
-        "../scripts/giwm_run.py"
+    run:
+        jobs.write_giwm(input.resolved, output.history, output.summary)
 
 
 rule plot_giwm:
@@ -39,6 +39,12 @@ rule plot_giwm:
 use rule giwm as giwm_rolling_sliding with:
     wildcard_constraints:
         name=names_of("giwm_rolling_sliding"),
+
+
+# Closed forms, in the workflow's own process under any executor (runin.jobs).
+localrules:
+    giwm,
+    giwm_rolling_sliding,
 
 
 rule plot_giwm_rolling:

@@ -65,8 +65,13 @@ rule resolve:
     resources:
         mem_mb=500,
         runtime=5,
-    script:
-        "../scripts/resolve.py"
+    run:
+        jobs.write_resolved(wildcards.name, params.raw, params.profile, output[0])
+
+
+# In the workflow's own process under any executor: a submitted job would cost more than the work.
+localrules:
+    resolve,
 
 
 rule solve_primary:

@@ -11,6 +11,7 @@ from __future__ import annotations
 import copy
 import itertools
 import math
+from functools import lru_cache
 from pathlib import Path
 
 import jsonschema
@@ -82,8 +83,10 @@ class ScenarioError(ValueError):
         super().__init__(f"scenario '{scenario}': {key} = {value!r}: {expected}")
 
 
-def _schema():
-    return yaml.safe_load(SCHEMA_PATH.read_text())
+@lru_cache(maxsize=1)
+def _validator() -> jsonschema.Draft202012Validator:
+    """The scenario schema's validator, read once per process (0.15 s of YAML parsing)."""
+    return jsonschema.Draft202012Validator(yaml.safe_load(SCHEMA_PATH.read_text()))
 
 
 def is_rough(case: dict) -> bool:
@@ -165,8 +168,7 @@ def validate(name: str, raw) -> dict:
     """
     if not isinstance(raw, dict):
         raise ScenarioError(name, "(scenario)", raw, "expected a mapping of scenario keys")
-    validator = jsonschema.Draft202012Validator(_schema())
-    errors = sorted(validator.iter_errors(raw), key=lambda e: (len(e.absolute_path), e.path))
+    errors = sorted(_validator().iter_errors(raw), key=lambda e: (len(e.absolute_path), e.path))
     if errors:
         error = errors[0]
         key = _dotted(error.absolute_path) or "(scenario)"
