@@ -23,9 +23,11 @@ MINIMAL_SCENARIO = {
 #: Every test run uses the direct solver that repeats to the last bit, so that runs compare exactly.
 BITWISE = "direct_solver=umfpack"
 
-#: The scenarios of the quick fixture: every model, at the quick profile.
+#: The scenarios of the quick fixture: every model, at the quick profile. The sliding wear
+#: loop runs as wear_half_steps; ch4_pin_hegadekatte has a fixture of its own (pin_results),
+#: because its 3D friction twin took 170 s of the fixture's 220 s on UMFPACK (17 s on MUMPS).
 QUICK_RUN = ["ch3_hertz_line", "ch3_repeated_static", "user_minimal", "ch4_giwm_aisi52100", "ch5_lubricated_case1",
-             "ch4_pin_hegadekatte", "wear_half_steps", "ch5_giwm_table51", "user_rolling"]
+             "wear_half_steps", "ch5_giwm_table51", "user_rolling"]
 
 
 def half_wear_steps() -> dict:
@@ -80,6 +82,14 @@ def quick_results(tmp_path_factory) -> Results:
                                                    "wear_half_steps": half_wear_steps(),
                                                    "user_rolling": johnson_case(3.6)}}))
     return _checked_run(folder, QUICK_RUN, "quick", extra)
+
+
+@pytest.fixture(scope="session")
+def pin_results(tmp_path_factory) -> Results:
+    """ch4_pin_hegadekatte at the quick profile with the 3D solves of its friction twin, on
+    MUMPS: no test compares its runs to the last bit (and its wear loop's compliance is
+    UMFPACK's on either setting)."""
+    return _checked_run(tmp_path_factory.mktemp("pin"), ["ch4_pin_hegadekatte"], "quick", bitwise=False)
 
 
 def shipped(name: str, **overrides) -> dict:

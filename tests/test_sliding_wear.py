@@ -10,55 +10,55 @@ from runin import wear
 PIN = "ch4_pin_hegadekatte"
 
 
-def test_the_fresh_pin_is_hertzian(quick_results):
-    m = quick_results.metrics(PIN)
+def test_the_fresh_pin_is_hertzian(pin_results):
+    m = pin_results.metrics(PIN)
     assert m["initial_max_pressure_MPa"] == pytest.approx(m["hertz_max_pressure_MPa"], rel=0.02)
     assert m["initial_contact_radius_mm"] == pytest.approx(m["hertz_contact_radius_mm"], rel=0.03)
 
 
-def test_worn_far_beyond_its_elastic_approach_the_pin_follows_the_asymptote(quick_results):
+def test_worn_far_beyond_its_elastic_approach_the_pin_follows_the_asymptote(pin_results):
     """h^2 = k_D F s / (pi R) within 3 %, mean pressure F / (2 pi R h) within 10 % (eq. 2.10)."""
-    m = quick_results.metrics(PIN)
+    m = pin_results.metrics(PIN)
     assert m["wear_to_elastic_approach"] > 8
     assert abs(m["asymptote_wear_depth_error"]) < 0.03
     assert abs(m["asymptote_mean_pressure_error"]) < 0.10
     assert abs(m["giwm_wear_depth_difference"]) < 0.05
 
 
-def test_the_pressure_starts_hertzian_and_flattens(quick_results):
-    history = pd.read_csv(quick_results.path(PIN, "history.csv"))
+def test_the_pressure_starts_hertzian_and_flattens(pin_results):
+    history = pd.read_csv(pin_results.path(PIN, "history.csv"))
     first, last = history.iloc[0], history.iloc[-1]
     assert first["max_pressure_MPa"] / first["mean_pressure_MPa"] == pytest.approx(1.5, rel=0.05)  # Hertz: 3/2
     assert last["max_pressure_MPa"] / last["mean_pressure_MPa"] < 1.1
     assert (np.diff(history["wear_depth_um"]) >= 0).all() and history["wear_depth_um"].iloc[0] == 0
 
 
-def test_no_checkerboard_on_the_worn_zone_and_smooth_remeshing(quick_results):
-    m = quick_results.metrics(PIN)
+def test_no_checkerboard_on_the_worn_zone_and_smooth_remeshing(pin_results):
+    m = pin_results.metrics(PIN)
     assert m["max_pressure_jump_ratio_worn"] < 0.10
     assert m["remesh_max_pressure_change"] < 0.03
     assert m["mesh_min_quality"] > 0.3
     assert m["blocks"] == 8 and m["increments"] > 1000
 
 
-def test_halving_the_increments_changes_the_wear_by_under_1_percent(quick_results):
-    coarse, fine = quick_results.metrics(PIN), quick_results.metrics("wear_half_steps")
+def test_halving_the_increments_changes_the_wear_by_under_1_percent(pin_results, quick_results):
+    coarse, fine = pin_results.metrics(PIN), quick_results.metrics("wear_half_steps")
     assert fine["increments"] > 1.8 * coarse["increments"]
     assert fine["wear_depth_um"] == pytest.approx(coarse["wear_depth_um"], rel=0.01)
     assert fine["mean_pressure_MPa"] == pytest.approx(coarse["mean_pressure_MPa"], rel=0.02)
 
 
-def test_each_block_reads_only_the_previous_one(quick_results):
-    blocks = sorted((quick_results.folder / PIN / "work" / "wear").glob("block_*"))
+def test_each_block_reads_only_the_previous_one(pin_results):
+    blocks = sorted((pin_results.folder / PIN / "work" / "wear").glob("block_*"))
     assert len(blocks) == 8
     distances = [json.loads((b / "state.json").read_text())["sliding_distance_mm"] for b in blocks]
     assert distances == sorted(distances) and distances[-1] == pytest.approx(1e6)
     assert all((b / "fe" / "field_0001.vtu").exists() for b in blocks)
 
 
-def test_beyond_the_stability_bound_the_pressure_turns_into_a_checkerboard(quick_results):
+def test_beyond_the_stability_bound_the_pressure_turns_into_a_checkerboard(pin_results):
     """The same block with 8 times the stable increment: node-to-node pressure oscillation."""
-    block = quick_results.folder / PIN / "work" / "wear" / "block_03"
+    block = pin_results.folder / PIN / "work" / "wear" / "block_03"
     comp = wear.Compliance.read(block / "fe" / "compliance.txt")
     before = np.interp(comp.x, *pd.read_csv(block.parent / "block_02" / "worn.csv").to_numpy().T, right=0.0)
     args = (comp, before, 0.2, 13.5e-12, 15625.0, 31250.0, 1.03e-4)
@@ -68,13 +68,13 @@ def test_beyond_the_stability_bound_the_pressure_turns_into_a_checkerboard(quick
     assert unstable["pressure_jump_ratio"].max() > 0.5
 
 
-def test_friction_raises_and_lifts_the_stresses_of_the_pin_and_barely_moves_its_pressure(quick_results):
+def test_friction_raises_and_lifts_the_stresses_of_the_pin_and_barely_moves_its_pressure(pin_results):
     """mu = 0.45 on the fresh pin in 3D: the von Mises maximum grows and leaves the
     depth of the Hertz maximum for the surface, the trailing edge turns strongly tensile
     (Hamilton 1983: 0.17 p0 without friction, 0.92 p0 with it); the pressure keeps its
     maximum within the Dundurs coupling of one elastic body and shifts a little along x."""
-    f = quick_results.metrics(PIN)["friction"]
-    table = pd.read_csv(quick_results.path(PIN, "friction.csv")).set_index("friction_coefficient")
+    f = pin_results.metrics(PIN)["friction"]
+    table = pd.read_csv(pin_results.path(PIN, "friction.csv")).set_index("friction_coefficient")
     assert f["applied"] and list(table.index) == [0.0, 0.45]
     assert table.loc[0.45, "normal_force_N"] == pytest.approx(table.loc[0.0, "normal_force_N"], rel=1e-9)
     assert f["max_von_mises_change"] > 0.15
@@ -87,14 +87,14 @@ def test_friction_raises_and_lifts_the_stresses_of_the_pin_and_barely_moves_its_
     assert rates["with_friction"] / rates["frictionless"] - 1 == pytest.approx(f["max_pressure_change"], abs=1e-12)
 
 
-def test_the_frictionless_3d_pin_follows_hertz_down_the_axis(quick_results):
+def test_the_frictionless_3d_pin_follows_hertz_down_the_axis(pin_results):
     """Von Mises stress below the centre of the fresh pin (3D, 12 elements per contact radius
     at every profile) against Johnson (1985) eq. 3.46: maximum within 3 %, at its depth within
     0.05 a; the same comparison is a row of the validation table."""
-    f = quick_results.metrics(PIN)["friction"]
+    f = pin_results.metrics(PIN)["friction"]
     assert f["frictionless_axis_max_von_mises_MPa"] == pytest.approx(f["hertz_axis_max_von_mises_MPa"], rel=0.03)
     assert f["axis_max_von_mises_depth_to_a"]["frictionless"] == pytest.approx(
         f["hertz_axis_max_von_mises_depth_to_a"], abs=0.05)
-    rows = pd.read_csv(quick_results.folder / "validation.csv")
+    rows = pd.read_csv(pin_results.folder / "validation.csv")
     row = rows[(rows["scenario"] == PIN) & rows["quantity"].str.contains("von Mises below the centre")]
     assert len(row) == 1 and bool(row["pass"].iloc[0])
