@@ -2,8 +2,9 @@
 from __future__ import annotations
 
 import importlib.metadata
+import os
 import platform
-import time
+from pathlib import Path
 
 from .freefem import direct_solver
 from .freefem import version as freefem_version
@@ -23,7 +24,10 @@ def versions() -> dict:
 
 
 def process_age() -> float:
-    """Seconds since this process started (Python start-up and imports included)."""
-    import psutil
-
-    return time.time() - psutil.Process().create_time()
+    """Seconds since this process started (Python start-up and imports included): the
+    uptime less the process's start time after boot, both from /proc (Linux) to 10 ms. The
+    wall-clock start that psutil gives adds the boot time, which /proc/stat rounds to whole
+    seconds: every job came out up to 1 s too long (0.89 s on this machine's clock)."""
+    fields = Path("/proc/self/stat").read_text().rsplit(")", 1)[1].split()
+    start = int(fields[19]) / os.sysconf("SC_CLK_TCK")  # field 22 of proc(5), starttime
+    return float(Path("/proc/uptime").read_text().split()[0]) - start
