@@ -59,14 +59,14 @@ rule resolve:
     output:
         f"{RESULTS}/{{name}}/resolved.yaml",
     params:
-        raw=lambda wc: SCENARIOS[wc.name],
+        raw=lambda wc: SCENARIOS[wc.name],  # a changed scenario triggers the rerun
         profile=PROFILE,
     threads: 1
     resources:
         mem_mb=500,
         runtime=5,
     run:
-        jobs.write_resolved(wildcards.name, params.raw, params.profile, output[0])
+        jobs.write_resolved(wildcards.name, *RESOLVED[wildcards.name], params.profile, output[0])
 
 
 # In the workflow's own process under any executor: a submitted job would cost more than the work.

@@ -14,11 +14,11 @@ from . import provenance
 from . import scenario as scn
 
 
-def write_resolved(name: str, raw: dict, profile: str, path: Path) -> None:
-    """results/<name>/resolved.yaml: the scenario with every default, its derived quantities
-    and the versions; work/timing_resolve.json: the job's wall time [s]."""
+def write_resolved(name: str, case: dict, derived: dict, profile: str, path: Path) -> None:
+    """results/<name>/resolved.yaml: the scenario `case` as the workflow resolved it (every
+    default), its `derived` quantities and the versions; work/timing_resolve.json: the job's
+    wall time [s]."""
     start = time.perf_counter()
-    case, derived = scn.resolve(name, raw, profile)
     document = {"name": name, "profile": profile, "scenario": scn.dump(case),
                 "derived": scn.dump_derived(case, derived), "versions": provenance.versions()}
     path = Path(path)
