@@ -1,6 +1,6 @@
 // runin: the solver's sparse kernels. Symmetric factorisations by sequential MUMPS that keep
-// their analysis, and the plastic part of the consistent tangent added to the elastic
-// stiffness at the yielding quadrature points only.
+// their analysis, the plastic part of the consistent tangent added to the elastic stiffness
+// at the yielding quadrature points only, and the J2 radial return at every quadrature point.
 //
 // FreeFEM's `set(A, solver = sparsesolver)` redoes MUMPS' analysis (the fill-reducing
 // ordering and the symbolic factorisation) at every factorisation, and converts the matrix
@@ -25,6 +25,13 @@
 //       X = A^-1 B for all columns of B in one solve phase (the factors are read once).
 //   long plasticTangent(matrix K, matrix B, real[int] coef, real[int] trace)
 //       see its definition below.
+//   long radialReturn(real[int] strain, real[int] state, real[int] material, real[int] trace,
+//                     real[int] out)
+//       see its definition below.
+//
+// The radial return is a loop of a few dozen flops per quadrature point; written as
+// FreeFEM array operations it needs a quadrature-space interpolation per segment of the
+// yield curve (to pick the segment), which cost 19 of its 21 ms at 14 k points (measured).
 //
 // MUMPS interface: MUMPS 5.5 Users' guide (Amestoy et al., mumps-solver.org), sections 5-6:
 // JOB = -1 (init), 1 (analysis), 2 (factorisation), 3 (solve); centralised assembled input
@@ -35,6 +42,7 @@
 #include "AFunction_ext.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <map>
 #include <string>
@@ -297,6 +305,77 @@ long plasticTangent(Matrice_Creuse< double > *const &stiffness, Matrice_Creuse< 
   return plastic;
 }
 
+//   long radialReturn(real[int] strain, real[int] state, real[int] material, real[int] trace,
+//                     real[int] out)
+//       The J2 radial return from the committed state at every quadrature point (Simo &
+//       Hughes, Computational Inelasticity, 1998, box 3.1-3.2), the yield curve sigma_y(alpha)
+//       piecewise linear. Arrays stack the ncomp stress components, nq values each (ncomp =
+//       trace.n, the components as in the kinematics includes: dot products of two of them
+//       are tensor contractions; trace = 1 on the normal components):
+//         strain   = [e_1 | ... | e_ncomp]            the total strain of the iterate
+//         state    = [ep_1 | ... | ep_ncomp | alpha]   committed plastic strain and
+//                                                      accumulated equivalent plastic strain
+//         material = [G, K, hmin, n, eps_0..eps_n-1, sigma_0..sigma_n-1, h_0..h_n-1]: shear
+//                    and bulk moduli [MPa], the least hardening modulus of the tangent, and
+//                    the curve's n points with the slope after each (h_n-1: past the last)
+//         out      = [sigma_1 | ... | sigma_ncomp | n_1 | ... | n_ncomp | dgam | theta | thetab]
+//       with the trial deviator s = 2 G dev(e - ep), q = sqrt(3/2) |s|, n = s / |s|, dgam the
+//       root of q - 3 G dgam = sigma_y(alpha + dgam) on the segment it falls in (0 where the
+//       trial state is elastic), theta = 1 - 3 G dgam / q, thetab = 1 / (1 + h / (3 G)) - (1 -
+//       theta) where dgam > 0 (h the segment's slope, at least hmin) and sigma = theta s + K
+//       tr(e) m. Returns the number of points that yield.
+long radialReturn(KN< double > *const &strain, KN< double > *const &state, KN< double > *const &material,
+                  KN< double > *const &trace, KN< double > *const &out) {
+  const int ncomp = trace->N();
+  const long nq = ncomp > 0 ? strain->N() / ncomp : 0;
+  const double *mat = *material;
+  const int nHard = material->N() > 4 ? (int)mat[3] : 0;
+  if (ncomp == 0 || nq * ncomp != strain->N() || state->N() != nq * (ncomp + 1) ||
+      out->N() != nq * (2 * ncomp + 3) || nHard < 1 || material->N() != 4 + 3 * nHard)
+    refuse("radialReturn: " + std::to_string(strain->N()) + " strains, " + std::to_string(state->N()) +
+           " state values, " + std::to_string(out->N()) + " outputs and " + std::to_string(material->N()) +
+           " material values do not fit " + std::to_string(ncomp) + " components");
+  const double G = mat[0], K = mat[1], hMin = mat[2];
+  const double *hEps = mat + 4, *hSig = hEps + nHard, *hSlope = hSig + nHard;
+  const double *e = *strain, *ep = *state, *alpha = ep + ncomp * nq, *m = *trace;
+  double *sig = *out, *n = sig + ncomp * nq, *dgam = n + ncomp * nq, *theta = dgam + nq, *thetab = theta + nq;
+  long yielding = 0;
+  std::vector< double > s(ncomp);
+  // The operations in the order of the FreeFEM array version this replaces (plasticity.idp
+  // before), so that both give the same bits.
+  for (long q = 0; q < nq; ++q) {
+    double trE = 0.;
+    for (int k = 0; k < ncomp; ++k) trE += m[k] * e[k * nq + q];
+    double norm = 0.;
+    for (int k = 0; k < ncomp; ++k) {
+      s[k] = ((e[k * nq + q] - ep[k * nq + q]) + (-m[k] / 3.) * trE) * (2. * G);
+      norm += s[k] * s[k];
+    }
+    norm = std::sqrt(norm) + 1.e-300;
+    const double qTrial = norm * std::sqrt(1.5), a = alpha[q];
+    double dg = 0., h = hSlope[nHard - 1];
+    for (int k = 0; k < nHard; ++k) {
+      const double lo = k == 0 ? -1.e30 : hEps[k] - 1.e-12, hi = k == nHard - 1 ? 1.e30 : hEps[k + 1] + 1.e-12;
+      const double hk = hSlope[k];
+      const double root = ((qTrial - a * hk) + (hk * hEps[k] - hSig[k])) * (1. / (3. * G + hk));
+      if (root > 1.e-14 && a + root >= lo && a + root <= hi) {
+        dg += root - dg;
+        h += hk - h;
+      }
+    }
+    const double th = (dg / qTrial) * (-3. * G) + 1.;
+    dgam[q] = dg;
+    theta[q] = th;
+    thetab[q] = dg > 0. ? 1. / (1. + std::max(h, hMin) / (3. * G)) - (1. - th) : 0.;
+    for (int k = 0; k < ncomp; ++k) {
+      n[k * nq + q] = s[k] / norm;
+      sig[k * nq + q] = th * s[k] + (m[k] * K) * trE;
+    }
+    if (dg > 0.) ++yielding;
+  }
+  return yielding;
+}
+
 }  // namespace
 
 static void Load_Init() {
@@ -309,5 +388,8 @@ static void Load_Init() {
   Global.Add("plasticTangent", "(",
              new OneOperator4_< long, Matrice_Creuse< double > *, Matrice_Creuse< double > *, KN< double > *,
                                 KN< double > * >(plasticTangent));
+  Global.Add("radialReturn", "(",
+             new OneOperator5_< long, KN< double > *, KN< double > *, KN< double > *, KN< double > *,
+                                KN< double > * >(radialReturn));
 }
 LOADFUNC(Load_Init)
