@@ -15,8 +15,9 @@ contact; in 3D, of the Hertz radius a).
   scenario's track, at steps below one element too: the pipeline's residual depth of the
   band |y| <= a, the rms change from the fresh strip and the lowering of the five highest
   summits beyond the band's; benchmarks/rolling_step_study_rough3d.csv, _jamari.csv.
-2D runs are on the quick mesh (b/6) or --elements N per b, 3D runs on the mesh of --profile
-(full: 5 um elements). The table gets (updates the rows of that mesh and load) DOFs, rolling
+2D runs are on the quick mesh (b/6) or --elements N per b with the scenario's other mesh and
+solver settings (its grading and tolerance: columns of the table), 3D runs on the mesh of
+--profile (full: 5 um elements). The table gets (updates the rows of that mesh and load) DOFs, rolling
 steps, Newton iterations per rolling step, those depths, the largest plastic strain and
 contact force, the changes against the run with half the step and the wall time.
 ch3_rolling_smooth rolls at 0.0625 b on b/4 (full profile) and at 0.5 b on b/6 (quick).
@@ -37,7 +38,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "scripts"))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
-from rolling_steps import roll_pass, scenario_case, smooth_case  # noqa: E402
+from rolling_steps import roll_pass, scenario_case, shipped, smooth_case  # noqa: E402
 from runin import rolling  # noqa: E402
 
 FRACTIONS = (0.5, 0.25, 0.125)
@@ -61,13 +62,16 @@ def roll(fraction: float, scenario: str, load: float, mesh: int | str) -> dict:
         solver["rolling_step_min_elements"] = 0
         row = {"normal_force_N": load, "profile": mesh}
         case, derived = scenario_case(scenario, {"normal_force": f"{load} N"}, mesh, solver=solver)
-    else:
-        row = {"interference_ratio": load, "elements_per_contact": mesh}
-        blocks = {"solver": solver, "mesh": {"elements_per_contact": mesh}}
+    else:  # the scenario's own mesh and solver settings but for the elements and the step
+        raw = shipped(scenario)
+        blocks = {"solver": {**raw.get("solver", {}), **solver},
+                  "mesh": {**raw.get("mesh", {}), "elements_per_contact": mesh}}
         if scenario == "ch3_rolling_smooth":
             case, derived = smooth_case(load, HALF_WIDTHS, "quick", **blocks)
         else:
             case, derived = scenario_case(scenario, {"interference_ratio": load}, "quick", **blocks)
+        row = {"interference_ratio": load, "elements_per_contact": mesh, "grading": case["mesh"]["grading"],
+               "tolerance": case["solver"]["tolerance"]}
     b = derived["contact_size_estimate"]
     first, steps, surface, dofs, wall = roll_pass(case, derived)
     x0, _, dx = rolling.track(case, derived)
@@ -96,11 +100,11 @@ def main(fractions: list[float], scenario: str, load: float, mesh: int | str) ->
     with ProcessPoolExecutor(max_workers=2) as pool:  # one FreeFEM run per core
         rows = pd.DataFrame(list(pool.map(roll, fractions, repeat(scenario, n), repeat(load, n), repeat(mesh, n))))
     csv = ROOT / "benchmarks" / SCENARIOS[scenario]
-    key = list(rows.columns[:3])  # the load, the mesh and the step fraction
+    key = list(rows.columns[:rows.columns.get_loc("step_fraction") + 1])  # the load, the mesh and the step
     table = pd.concat([pd.read_csv(csv), rows], ignore_index=True) if csv.exists() else rows
     table = table.drop_duplicates(key, keep="last").sort_values(key, ascending=False)  # this run's rows win
     for column in (c for c in DEPTHS if c in table):
-        change = table[column] / table.groupby(key[:2])[column].shift(-1) - 1.0
+        change = table[column] / table.groupby(key[:-1])[column].shift(-1) - 1.0
         table[column.replace("_um", "_change_with_half_step")] = change
     table.to_csv(csv, index=False)
     with pd.option_context("display.width", 250, "display.precision", 4):

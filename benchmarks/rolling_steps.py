@@ -25,11 +25,16 @@ from runin import scenario as scn  # noqa: E402
 HALF_WIDTHS = 24
 
 
+def shipped(name: str) -> dict:
+    """The shipped scenario file `name` as written (units unresolved)."""
+    return yaml.safe_load((ROOT / "config" / "scenarios" / f"{name}.yaml").read_text())
+
+
 def scenario_case(name: str, load: dict, profile: str = "full", **blocks) -> tuple[dict, dict]:
     """(case, derived) of the rolling scenario `name` under `load` (its load block's keys,
     such as interference_ratio), one pass; `blocks` replace whole scenario blocks (mesh=...,
     solver=...), and the scenario's quick overrides of those blocks with them."""
-    raw = yaml.safe_load((ROOT / "config" / "scenarios" / f"{name}.yaml").read_text())
+    raw = shipped(name)
     raw.pop("sweep", None)
     raw["load"].update(load, passes=1)
     raw.update(blocks)
