@@ -26,7 +26,7 @@ motion:
   rolling_distance: 15 mm
 # Full resolution: 4 elements per contact half width b and rolling steps of 0.0625 b. The
 # step, not the mesh, sets the residual depth (benchmarks/rolling_step_study.csv, omega* = 9):
-# at 0.0625 b on b/4, halving the step changes it by 0.9-1.1 %, and b/4 is within 1 % of b/6;
+# at 0.0625 b on b/4, halving the step changes it by 0.9-1.4 %, and b/4 is within 1 % of b/6;
 # the profile default step of 0.25 b leaves it 10-12 % shallow. Quick: b/6, steps of 0.5 b.
 # Below the fine zone (1.9 b deep) the elements grow by 0.2 of their distance instead of the
 # plastic default 0.1: on 12 half widths (b/4, steps of 0.0625 b) it moves the residual depth
