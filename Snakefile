@@ -8,6 +8,7 @@ configfile: "config/config.yaml"
 
 
 include: "rules/common.smk"
+include: "rules/resolve.smk"
 include: "rules/static_contact.smk"
 include: "rules/giwm.smk"
 include: "rules/lubricated.smk"
@@ -15,7 +16,7 @@ include: "rules/sliding_wear.smk"
 include: "rules/rolling_sliding.smk"
 include: "rules/rough_sliding.smk"
 include: "rules/rolling.smk"
-include: "rules/checks.smk"
+include: "rules/validation.smk"
 
 
 rule all:

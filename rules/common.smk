@@ -1,5 +1,8 @@
-# Configuration: schema validation, scenario loading and validation before any job runs.
+# The workflow's plumbing: configuration and schema validation, every scenario resolved once
+# before any job (invalid input stops here, naming the scenario and the key), the family of
+# each scenario from the model registry (runin.models), and the code each rule runs.
 import os
+import re
 import sys
 from pathlib import Path
 
@@ -13,12 +16,14 @@ os.environ["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ROOT / "scripts"), 
 # arithmetic, and with it every number, does not depend on the machine's core count.
 for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
-# The sparse direct solver of the FreeFEM contact solves (runin.freefem.direct_solver).
+# The sparse direct solver of the FreeFEM contact solves (runin.provenance.direct_solver).
 os.environ["RUNIN_DIRECT_SOLVER"] = config.get("direct_solver", "mumps")
 sys.path.insert(0, str(ROOT / "scripts"))
 
-from runin import jobs  # noqa: E402
+from runin import models  # noqa: E402
 from runin import scenario as scn  # noqa: E402
+from runin.code_deps import code_of  # noqa: E402
+from runin.resolve import resolve  # noqa: E402
 
 RESULTS = config["results"]
 PROFILE = config["profile"]
@@ -35,7 +40,7 @@ def _load_scenarios():
                 raise scn.ScenarioError(name, "run", name, f"no such scenario (known: {', '.join(sorted(raw))})")
             members = scn.sweep_members(expanded, name) if expanded[name].get("sweep") else [name]
             names.extend(members)
-        resolved = {name: scn.resolve(name, expanded[name], PROFILE) for name in names}
+        resolved = {name: resolve(name, expanded[name], PROFILE) for name in names}
     except scn.ScenarioError as error:
         sys.stderr.write(f"runin: invalid input: {error}\n")
         sys.exit(1)
@@ -44,6 +49,15 @@ def _load_scenarios():
 
 SCENARIOS, RUN, RESOLVED = _load_scenarios()
 SWEEPS = {name: scn.sweep_members(SCENARIOS, name) for name in config["run"] if SCENARIOS[name].get("sweep")}
+
+
+def case(name):
+    return RESOLVED[name][0]
+
+
+def family(name):
+    """The scenario's family of rules (runin.models.family decides)."""
+    return models.family(case(name))
 
 
 def sweeps_of(model):
@@ -55,16 +69,16 @@ def is_sweep_member(name):
     return any(name in members for members in SWEEPS.values())
 
 
-def case(name):
-    return RESOLVED[name][0]
+def names_of(fam):
+    """Regular expression matching the names of the run scenarios of the family `fam` (a
+    rule's wildcard constraint: each family has its own rules for the same output files)."""
+    names = [name for name in RUN if family(name) == fam]
+    return "|".join(re.escape(name) for name in names) if names else "(?!)"
 
 
-def controls(name):
-    return case(name)["solver"]["controls"]
-
-
-def has_mesh_study(name):
-    return bool(case(name)["mesh"].get("study"))
+def plots_of(fam):
+    """The plot names of family `fam` (its package's PLOTS)."""
+    return models.package(fam).PLOTS[fam]
 
 
 def scenario_files(name):
@@ -73,29 +87,31 @@ def scenario_files(name):
     return [str(ROOT / geometry[key]) for key in scn.PROFILE_KEYS if key in geometry]
 
 
-# The code every result depends on: editing it reruns the jobs (Snakemake tracks the job
-# scripts themselves, not the modules and FreeFEM files they use).
-CODE = sorted(str(p) for p in [*(ROOT / "scripts" / "runin").glob("*.py"), *(ROOT / "freefem").rglob("*.*dp"),
-                                *(ROOT / "freefem" / "plugins").glob("*.cpp")])
+def code(*entries):
+    """The files a rule's job runs (runin.code_deps): its job script (relative to the
+    repository root) or runin module, and everything they import; FreeFEM's sources where
+    they run FreeFEM. A rule depends on these, so a change reruns only the jobs that run it."""
+    return code_of(*entries)
 
 
-def family(name):
-    """A scenario's family of rules: its model, or rough_<model> for a rolling_sliding_wear
-    or sliding_wear case with a rough worn body (runin.rough_rolling_sliding,
-    runin.rough_sliding_wear), or rolling_contact for a ball rolling with slip on a worn
-    plastic flat (runin.rolling with wear)."""
-    model = case(name)["model"]
-    if model == "rolling_sliding_wear" and case(name)["geometry"]["kind"] == "sphere_on_flat":
-        return "rolling_contact"  # a ball on a worn plastic flat: the 3D rolling model with wear
-    if model in ("rolling_sliding_wear", "sliding_wear") and scn.is_rough(case(name)):
-        return f"rough_{model}"
-    return model
+def resolve_code(wc):
+    """What resolving runs: the loading and validation, and the defaults of the scenario's
+    own model package."""
+    return code_of("runin.resolve", f"runin.models.{models.PACKAGES[family(wc.name)]}")
 
 
-def names_of(model):
-    """Regular expression matching the names of the run scenarios of the family `model` (a
-    rule's wildcard constraint: each family has its own rules for the same output files)."""
-    import re
+#: family -> function(name) -> the scenario's final outputs besides summary.json; each
+#: rules file registers its family's.
+TARGETS = {}
+#: Final outputs of whole sweeps (a figure of all members); each rules file adds its own.
+SWEEP_TARGETS = []
 
-    names = [name for name in RUN if family(name) == model]
-    return "|".join(re.escape(name) for name in names) if names else "(?!)"
+
+def final_outputs():
+    outputs = []
+    for name in RUN:
+        outputs.append(f"{RESULTS}/{name}/summary.json")
+        outputs += TARGETS[family(name)](name)
+    outputs += SWEEP_TARGETS
+    outputs.append(f"{RESULTS}/validation.html")
+    return outputs

@@ -1,10 +1,22 @@
-# Global incremental wear model of a pin: resolve -> model -> plot (no FreeFEM).
+# Global incremental wear models (runin.models.giwm): resolve -> model -> plot (no FreeFEM);
+# the members of a rolling-sliding sweep are drawn together (giwm_sweep).
+
+
+def giwm_targets(name):
+    fam = family(name)
+    if fam == "giwm_rolling_sliding" and is_sweep_member(name):
+        return []
+    return [f"{RESULTS}/{name}/{plot}.png" for plot in plots_of(fam)]
+
+
+TARGETS["giwm_sliding"] = TARGETS["giwm_rolling_sliding"] = giwm_targets
+SWEEP_TARGETS.extend(f"{RESULTS}/{name}/giwm_sweep.png" for name in sweeps_of("giwm_rolling_sliding"))
 
 
 rule giwm:
     input:
         resolved=f"{RESULTS}/{{name}}/resolved.yaml",
-        code=CODE,
+        code=code("runin.models.giwm.job"),
     output:
         history=f"{RESULTS}/{{name}}/history.csv",
         summary=f"{RESULTS}/{{name}}/summary.json",
@@ -15,14 +27,16 @@ rule giwm:
         mem_mb=500,
         runtime=5,
     run:
-        jobs.write_giwm(input.resolved, output.history, output.summary)
+        from runin.models.giwm import job
+
+        job.write(input.resolved, output.history, output.summary)
 
 
 rule plot_giwm:
     input:
         history=f"{RESULTS}/{{name}}/history.csv",
         summary=f"{RESULTS}/{{name}}/summary.json",
-        code=CODE,
+        code=code("scripts/plot_giwm.py"),
     output:
         wear=report(f"{RESULTS}/{{name}}/wear.png", caption="../report/wear.rst", category="Sliding wear",
                     subcategory="{name}"),
@@ -41,7 +55,7 @@ use rule giwm as giwm_rolling_sliding with:
         name=names_of("giwm_rolling_sliding"),
 
 
-# Closed forms, in the workflow's own process under any executor (runin.jobs).
+# Closed forms, in the workflow's own process under any executor (runin.models.giwm.job).
 localrules:
     giwm,
     giwm_rolling_sliding,
@@ -51,7 +65,7 @@ rule plot_giwm_rolling:
     input:
         history=f"{RESULTS}/{{name}}/history.csv",
         summary=f"{RESULTS}/{{name}}/summary.json",
-        code=CODE,
+        code=code("scripts/plot_giwm_rolling.py"),
     output:
         wear=report(f"{RESULTS}/{{name}}/wear.png", caption="../report/giwm_rolling.rst",
                     category="Rolling-sliding wear", subcategory="{name}"),
@@ -69,7 +83,7 @@ def giwm_sweep_reference(name):
     """Load, slip and speed of the sweep's own scenario (its values outside the sweep): the
     point each one-parameter family of the sweep figure passes through."""
     raw = {key: value for key, value in SCENARIOS[name].items() if key != "sweep"}
-    base, derived = scn.resolve(name, raw, PROFILE)
+    base, derived = resolve(name, raw, PROFILE)
     return {"normal_force_N": base["load"]["normal_force"], "slip": derived["slip"],
             "velocity_1_mm_per_s": base["motion"]["velocity_1"]}
 
@@ -78,7 +92,7 @@ rule giwm_sweep:
     input:
         histories=lambda wc: expand(f"{RESULTS}/{{member}}/history.csv", member=SWEEPS[wc.name]),
         summaries=lambda wc: expand(f"{RESULTS}/{{member}}/summary.json", member=SWEEPS[wc.name]),
-        code=CODE,
+        code=code("scripts/giwm_sweep.py"),
     output:
         table=f"{RESULTS}/{{name}}/sweep.csv",
         plot=report(f"{RESULTS}/{{name}}/giwm_sweep.png", caption="../report/giwm_sweep.rst",

@@ -1,11 +1,13 @@
 # Lubricated running-in (load-sharing model): resolve -> EHL reference solve (FreeFEM) ->
 # running-in history (Python) -> plots. The EHL solve checks the film thickness formula.
 
+TARGETS["lubricated_running_in"] = lambda name: [f"{RESULTS}/{name}/{p}.png" for p in plots_of("lubricated_running_in")]
+
 
 rule ehl_reference:
     input:
         resolved=f"{RESULTS}/{{name}}/resolved.yaml",
-        code=CODE,
+        code=code("scripts/ehl_reference.py"),
     output:
         film=f"{RESULTS}/{{name}}/ehl_film.csv",
         check=f"{RESULTS}/{{name}}/work/ehl_check.json",
@@ -27,7 +29,7 @@ rule lubricated_running_in:
         resolved=f"{RESULTS}/{{name}}/resolved.yaml",
         check=f"{RESULTS}/{{name}}/work/ehl_check.json",
         timing=f"{RESULTS}/{{name}}/work/timing_ehl.json",
-        code=CODE,
+        code=code("scripts/lubricated_run.py"),
     output:
         history=f"{RESULTS}/{{name}}/history.csv",
         sensitivity=f"{RESULTS}/{{name}}/sensitivity.csv",
@@ -47,7 +49,7 @@ rule plot_lubricated:
         history=f"{RESULTS}/{{name}}/history.csv",
         summary=f"{RESULTS}/{{name}}/summary.json",
         film=f"{RESULTS}/{{name}}/ehl_film.csv",
-        code=CODE,
+        code=code("scripts/plot_lubricated.py"),
     output:
         shares=report(f"{RESULTS}/{{name}}/load_sharing.png", caption="../report/load_sharing.rst",
                       category="Lubricated running-in", subcategory="{name}"),

@@ -1,11 +1,13 @@
 # Rolling contact (a cylinder in plane strain or a ball in 3D): resolve -> roll every pass
 # (one FreeFEM run) -> collect -> plot.
 
+TARGETS["rolling_contact"] = lambda name: [f"{RESULTS}/{name}/{p}.png" for p in plots_of("rolling_contact")]
+
 
 rule solve_rolling:
     input:
         resolved=f"{RESULTS}/{{name}}/resolved.yaml",
-        code=CODE,
+        code=code("scripts/solve_rolling.py"),
     output:
         run=directory(f"{RESULTS}/{{name}}/work/rolling"),
         timing=f"{RESULTS}/{{name}}/work/timing_rolling.json",
@@ -26,7 +28,7 @@ rule collect_rolling:
         resolved=f"{RESULTS}/{{name}}/resolved.yaml",
         run=f"{RESULTS}/{{name}}/work/rolling",
         timing=f"{RESULTS}/{{name}}/work/timing_rolling.json",
-        code=CODE,
+        code=code("scripts/collect_rolling.py"),
     output:
         history=f"{RESULTS}/{{name}}/history.csv",
         profiles=f"{RESULTS}/{{name}}/profiles.csv",
@@ -46,7 +48,7 @@ rule plot_rolling:
     input:
         profiles=f"{RESULTS}/{{name}}/profiles.csv",
         summary=f"{RESULTS}/{{name}}/summary.json",
-        code=CODE,
+        code=code("scripts/plot_rolling.py"),
     output:
         plot=report(f"{RESULTS}/{{name}}/rolling.png", caption="../report/rolling.rst", category="Rolling",
                     subcategory="{name}"),

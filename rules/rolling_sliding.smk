@@ -5,6 +5,11 @@
 # previous block's outputs (rules/sliding_wear.smk), so a killed run resumes from the last
 # completed block.
 
+TARGETS["rolling_sliding_wear"] = lambda name: [f"{RESULTS}/{name}/{p}.png" for p in plots_of("rolling_sliding_wear")]
+TARGETS["rough_rolling_sliding_wear"] = lambda name: [
+    f"{RESULTS}/{name}/{p}.png" for p in plots_of("rough_rolling_sliding_wear")
+]
+
 
 use rule wear_block as rolling_sliding_block with:
     wildcard_constraints:
@@ -17,7 +22,7 @@ use rule wear_block as rolling_sliding_block with:
 rule bem_crosscheck:
     input:
         resolved=f"{RESULTS}/{{name}}/resolved.yaml",
-        code=CODE,
+        code=code("scripts/bem_crosscheck.py"),
     output:
         history=f"{RESULTS}/{{name}}/bem.csv",
         pressure=f"{RESULTS}/{{name}}/bem_pressure.csv",
@@ -38,7 +43,7 @@ rule collect_rolling_sliding:
         blocks=lambda wc: [f"{wear_block_dir(wc.name, b)}/state.json" for b in wear_blocks(wc.name)],
         bem=f"{RESULTS}/{{name}}/bem.csv",
         bem_timing=f"{RESULTS}/{{name}}/work/timing_bem.json",
-        code=CODE,
+        code=code("scripts/collect_rolling_sliding.py"),
     output:
         history=f"{RESULTS}/{{name}}/history.csv",
         pressure=f"{RESULTS}/{{name}}/pressure.csv",
@@ -61,7 +66,7 @@ rule plot_rolling_sliding:
         pressure=f"{RESULTS}/{{name}}/pressure.csv",
         profiles=f"{RESULTS}/{{name}}/profiles.csv",
         summary=f"{RESULTS}/{{name}}/summary.json",
-        code=CODE,
+        code=code("scripts/plot_rolling_sliding.py"),
     output:
         wear=report(f"{RESULTS}/{{name}}/wear.png", caption="../report/fe_rolling_sliding.rst",
                     category="Rolling-sliding wear", subcategory="{name}"),
@@ -116,7 +121,7 @@ rule collect_rough_rolling_sliding:
         bem=f"{RESULTS}/{{name}}/bem.csv",
         bem_asperities=f"{RESULTS}/{{name}}/bem_asperities.csv",
         bem_timing=f"{RESULTS}/{{name}}/work/timing_bem.json",
-        code=CODE,
+        code=code("scripts/collect_rough_wear.py"),
     output:
         history=f"{RESULTS}/{{name}}/history.csv",
         asperities=f"{RESULTS}/{{name}}/asperities.csv",
@@ -143,7 +148,7 @@ rule plot_rough_rolling_sliding:
         profiles=f"{RESULTS}/{{name}}/profiles.csv",
         summary=f"{RESULTS}/{{name}}/summary.json",
         resolved=f"{RESULTS}/{{name}}/resolved.yaml",
-        code=CODE,
+        code=code("scripts/plot_rough_rolling_sliding.py"),
     output:
         wear=report(f"{RESULTS}/{{name}}/wear.png", caption="../report/rough_rolling_sliding.rst",
                     category="Rolling-sliding wear", subcategory="{name}"),

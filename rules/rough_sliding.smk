@@ -2,6 +2,9 @@
 # collect -> plots, the wear_block chain of rules/sliding_wear.smk with asperity rows per
 # block (block 1 writes the flat block's compliance, which every later block reads), and
 # the Tamaas loop of rules/rolling_sliding.smk beside the blocks.
+
+TARGETS["rough_sliding_wear"] = lambda name: [f"{RESULTS}/{name}/{p}.png" for p in plots_of("rough_sliding_wear")]
+
 use rule wear_block as rough_sliding_block with:
     output:
         state=f"{RESULTS}/{{name}}/work/wear/block_{{block}}/state.json",
@@ -37,7 +40,7 @@ rule collect_rough_sliding:
         bem=f"{RESULTS}/{{name}}/bem.csv",
         bem_asperities=f"{RESULTS}/{{name}}/bem_asperities.csv",
         bem_timing=f"{RESULTS}/{{name}}/work/timing_bem.json",
-        code=CODE,
+        code=code("scripts/collect_rough_wear.py"),
     output:
         history=f"{RESULTS}/{{name}}/history.csv",
         asperities=f"{RESULTS}/{{name}}/asperities.csv",
@@ -63,7 +66,7 @@ rule plot_rough_sliding:
         pressure=f"{RESULTS}/{{name}}/pressure.csv",
         profiles=f"{RESULTS}/{{name}}/profiles.csv",
         summary=f"{RESULTS}/{{name}}/summary.json",
-        code=CODE,
+        code=code("scripts/plot_rough_sliding.py"),
     output:
         wear=report(f"{RESULTS}/{{name}}/wear.png", caption="../report/rough_sliding.rst", category="Sliding wear",
                     subcategory="{name}"),

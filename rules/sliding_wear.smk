@@ -7,6 +7,17 @@ wildcard_constraints:
     block=r"\d\d",
 
 
+def sliding_wear_targets(name):
+    """The pin's plots, and the friction traction's effect where the scenario has friction."""
+    outputs = [f"{RESULTS}/{name}/{plot}.png" for plot in plots_of("sliding_wear")]
+    if has_friction(name):
+        outputs.append(f"{RESULTS}/{name}/friction.png")
+    return outputs
+
+
+TARGETS["sliding_wear"] = sliding_wear_targets
+
+
 def wear_blocks(name):
     return [f"{k:02d}" for k in range(1, case(name)["solver"]["wear_blocks"] + 1)]
 
@@ -24,7 +35,7 @@ rule wear_block:
     input:
         resolved=f"{RESULTS}/{{name}}/resolved.yaml",
         previous=previous_block,
-        code=CODE,
+        code=code("scripts/wear_block.py"),
     output:
         state=f"{RESULTS}/{{name}}/work/wear/block_{{block}}/state.json",
         worn=f"{RESULTS}/{{name}}/work/wear/block_{{block}}/worn.csv",
@@ -52,7 +63,7 @@ def has_friction(name):
 rule friction_effect:
     input:
         resolved=f"{RESULTS}/{{name}}/resolved.yaml",
-        code=CODE,
+        code=code("scripts/friction_effect.py"),
     output:
         table=f"{RESULTS}/{{name}}/friction.csv",
         lines=f"{RESULTS}/{{name}}/friction_lines.csv",
@@ -75,7 +86,7 @@ rule collect_wear:
         resolved=f"{RESULTS}/{{name}}/resolved.yaml",
         blocks=lambda wc: [f"{wear_block_dir(wc.name, b)}/state.json" for b in wear_blocks(wc.name)],
         friction=lambda wc: [f"{RESULTS}/{wc.name}/friction.json"] if has_friction(wc.name) else [],
-        code=CODE,
+        code=code("scripts/collect_wear.py"),
     output:
         history=f"{RESULTS}/{{name}}/history.csv",
         pressure=f"{RESULTS}/{{name}}/pressure.csv",
@@ -97,7 +108,7 @@ rule plot_wear:
         history=f"{RESULTS}/{{name}}/history.csv",
         pressure=f"{RESULTS}/{{name}}/pressure.csv",
         summary=f"{RESULTS}/{{name}}/summary.json",
-        code=CODE,
+        code=code("scripts/plot_wear.py"),
     output:
         wear=report(f"{RESULTS}/{{name}}/wear.png", caption="../report/fe_wear.rst", category="Sliding wear",
                     subcategory="{name}"),
@@ -117,7 +128,7 @@ rule plot_friction:
     input:
         lines=f"{RESULTS}/{{name}}/friction_lines.csv",
         table=f"{RESULTS}/{{name}}/friction.csv",
-        code=CODE,
+        code=code("scripts/plot_friction.py"),
     output:
         report(f"{RESULTS}/{{name}}/friction.png", caption="../report/friction.rst", category="Sliding wear",
                subcategory="{name}"),

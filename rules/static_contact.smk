@@ -19,59 +19,26 @@ def solve_dirs(name):
     return dirs
 
 
-STATIC_PLOTS = ["pressure", "history", "profiles", "stress_depth"]
-#: The plots of each model's scenarios (members of a rolling-sliding GIWM sweep are drawn
-#: together by giwm_sweep instead).
-MODEL_PLOTS = {"static_contact": STATIC_PLOTS, "rolling_contact": ["rolling"], "giwm_sliding": ["wear"],
-               "giwm_rolling_sliding": ["wear"], "sliding_wear": ["wear", "pressure_distributions"],
-               "lubricated_running_in": ["load_sharing", "ehl_film"],
-               "rolling_sliding_wear": ["wear", "pressure_maps", "worn_profiles"],
-               "rough_rolling_sliding_wear": ["wear", "asperities", "pressure_maps", "worn_profiles"],
-               "rough_sliding_wear": ["wear", "asperities", "pressure_maps", "worn_profiles"]}
+def controls(name):
+    return case(name)["solver"]["controls"]
 
 
-def final_outputs():
-    outputs = []
-    for name in RUN:
-        model = case(name)["model"]
-        outputs.append(f"{RESULTS}/{name}/summary.json")
-        if model == "giwm_rolling_sliding" and is_sweep_member(name):
-            continue
-        outputs += [f"{RESULTS}/{name}/{plot}.png" for plot in MODEL_PLOTS[family(name)]]
-        if model == "static_contact" and has_mesh_study(name):
-            outputs.append(f"{RESULTS}/{name}/mesh_study.png")
-        if family(name) == "sliding_wear" and case(name).get("friction"):
-            outputs.append(f"{RESULTS}/{name}/friction.png")
-    for name in sweeps_of("static_contact"):
-        outputs.append(f"{RESULTS}/{name}/sweep_validation.png")
-    for name in sweeps_of("giwm_rolling_sliding"):
-        outputs.append(f"{RESULTS}/{name}/giwm_sweep.png")
-    outputs.append(f"{RESULTS}/validation.html")
+def has_mesh_study(name):
+    return bool(case(name)["mesh"].get("study"))
+
+
+def static_targets(name):
+    """Plots of a static scenario, its mesh study's and its sweep's."""
+    outputs = [f"{RESULTS}/{name}/{plot}.png" for plot in plots_of("static_contact")]
+    if has_mesh_study(name):
+        outputs.append(f"{RESULTS}/{name}/mesh_study.png")
     return outputs
 
 
-rule resolve:
-    wildcard_constraints:
-        name="[^/]+",
-    input:
-        lambda wc: scenario_files(wc.name),
-        CODE,
-    output:
-        f"{RESULTS}/{{name}}/resolved.yaml",
-    params:
-        raw=lambda wc: SCENARIOS[wc.name],  # a changed scenario triggers the rerun
-        profile=PROFILE,
-    threads: 1
-    resources:
-        mem_mb=500,
-        runtime=5,
-    run:
-        jobs.write_resolved(wildcards.name, *RESOLVED[wildcards.name], params.profile, output[0])
+TARGETS["static_contact"] = static_targets
 
 
-# In the workflow's own process under any executor: a submitted job would cost more than the work.
-localrules:
-    resolve,
+SWEEP_TARGETS.extend(f"{RESULTS}/{name}/sweep_validation.png" for name in sweeps_of("static_contact"))
 
 
 rule solve_primary:
@@ -79,7 +46,7 @@ rule solve_primary:
         name=names_of("static_contact"),
     input:
         f"{RESULTS}/{{name}}/resolved.yaml",
-        CODE,
+        code("scripts/solve_static.py"),
     output:
         directory(f"{RESULTS}/{{name}}/work/primary"),
     log:
@@ -100,7 +67,7 @@ rule solve_secondary:
     input:
         f"{RESULTS}/{{name}}/resolved.yaml",
         f"{RESULTS}/{{name}}/work/primary",
-        CODE,
+        code("scripts/solve_static.py"),
     output:
         directory(f"{RESULTS}/{{name}}/work/secondary"),
     log:
@@ -120,7 +87,7 @@ rule mesh_study_level:
         name=names_of("static_contact"),
     input:
         f"{RESULTS}/{{name}}/resolved.yaml",
-        CODE,
+        code("scripts/solve_static.py"),
     output:
         directory(f"{RESULTS}/{{name}}/work/study/{{level}}"),
     log:
@@ -141,7 +108,7 @@ rule mesh_study:
     input:
         resolved=f"{RESULTS}/{{name}}/resolved.yaml",
         levels=lambda wc: expand(f"{RESULTS}/{wc.name}/work/study/{{level}}", level=study_levels(wc.name)),
-        code=CODE,
+        code=code("scripts/mesh_study.py"),
     output:
         table=f"{RESULTS}/{{name}}/mesh_study.csv",
         plot=report(f"{RESULTS}/{{name}}/mesh_study.png", caption="../report/mesh_study.rst",
@@ -160,7 +127,7 @@ rule collect:
     input:
         resolved=f"{RESULTS}/{{name}}/resolved.yaml",
         runs=lambda wc: solve_dirs(wc.name),
-        code=CODE,
+        code=code("scripts/collect_static.py"),
     output:
         history=f"{RESULTS}/{{name}}/history.csv",
         profiles=f"{RESULTS}/{{name}}/profiles.csv",
@@ -186,10 +153,10 @@ rule plot:
         pressure=f"{RESULTS}/{{name}}/pressure.csv",
         depth=f"{RESULTS}/{{name}}/stress_depth.csv",
         summary=f"{RESULTS}/{{name}}/summary.json",
-        code=CODE,
+        code=code("scripts/plot_static.py"),
     output:
         **{plot: report(f"{RESULTS}/{{name}}/{plot}.png", caption=f"../report/{plot}.rst",
-                        category="Static contact", subcategory="{name}") for plot in STATIC_PLOTS},
+                        category="Static contact", subcategory="{name}") for plot in plots_of("static_contact")},
     threads: 1
     resources:
         mem_mb=1000,
@@ -213,20 +180,3 @@ rule sweep_validation:
         runtime=10,
     script:
         "../scripts/sweep_validation.py"
-
-
-rule validation_table:
-    input:
-        summaries=expand(f"{RESULTS}/{{name}}/summary.json", name=RUN),
-        sweeps=expand(f"{RESULTS}/{{name}}/sweep_validation.csv", name=sweeps_of("static_contact")),
-        # the model checks at the full profile (the quick one is for smoke runs and tests)
-        checks=[] if PROFILE == "quick" else f"{RESULTS}/model_checks.csv",
-    output:
-        table=f"{RESULTS}/validation.csv",
-        html=report(f"{RESULTS}/validation.html", caption="../report/validation.rst", category="Validation"),
-    threads: 1
-    resources:
-        mem_mb=500,
-        runtime=5,
-    script:
-        "../scripts/validation_table.py"

@@ -8,8 +8,9 @@ from pathlib import Path
 
 from runin import bem, provenance, rolling_sliding
 from runin import scenario as scn
+from runin.resolve import load_resolved
 
-name, case, derived = scn.load_resolved(snakemake.input.resolved)
+name, case, derived = load_resolved(snakemake.input.resolved)
 start = time.perf_counter()
 if scn.is_rough(case):
     run = bem.rough_pin_run if case["model"] == "sliding_wear" else bem.rough_run

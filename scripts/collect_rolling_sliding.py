@@ -7,9 +7,10 @@ from pathlib import Path
 import pandas as pd
 
 from runin import provenance, rolling_sliding, summary
-from runin import scenario as scn
+from runin.resolve import load_resolved
+from runin.models.rolling_sliding.metrics import rolling_sliding_metrics
 
-name, case, derived = scn.load_resolved(snakemake.input.resolved)
+name, case, derived = load_resolved(snakemake.input.resolved)
 blocks = [Path(p).parent for p in snakemake.input.blocks]
 bem_history = pd.read_csv(snakemake.input.bem)
 tables = rolling_sliding.collect(case, derived, blocks, bem_history)
@@ -23,7 +24,7 @@ for k, block in enumerate(blocks, start=1):  # the worn body at each block start
     shutil.copyfile(block / "fe" / "field_0001.vtu", fields / f"block_{k:02d}_rev_{start:06d}.vtu")
 timings = [Path(snakemake.input.resolved).parent / "work" / "timing_resolve.json", Path(snakemake.input.bem_timing)]
 timings += [b / "timing.json" for b in blocks]
-metrics = summary.rolling_sliding_metrics(case, derived, tables["history"], tables["remesh"], states, bem_history)
+metrics = rolling_sliding_metrics(case, derived, tables["history"], tables["remesh"], states, bem_history)
 document = {"scenario": name, "model": case["model"], "metrics": metrics, "reference": case.get("reference", {}),
             "runtime_s": summary.wear_runtime(timings, provenance.process_age(), len(tables["history"]) - 1)}
 Path(snakemake.output.summary).write_text(json.dumps(document, indent=1))

@@ -8,12 +8,14 @@ from pathlib import Path
 import pandas as pd
 
 from runin import provenance, rough_rolling_sliding, rough_sliding_wear, summary
-from runin import scenario as scn
+from runin.resolve import load_resolved
+from runin.models.rough_rolling_sliding.metrics import rough_rolling_sliding_metrics
+from runin.models.rough_sliding_wear.metrics import rough_sliding_metrics
 
-name, case, derived = scn.load_resolved(snakemake.input.resolved)
+name, case, derived = load_resolved(snakemake.input.resolved)
 pin = case["model"] == "sliding_wear"
 loop = rough_sliding_wear if pin else rough_rolling_sliding
-metrics_of = summary.rough_sliding_metrics if pin else summary.rough_rolling_sliding_metrics
+metrics_of = rough_sliding_metrics if pin else rough_rolling_sliding_metrics
 blocks = [Path(p).parent for p in snakemake.input.blocks]
 bem_history, bem_asperities = pd.read_csv(snakemake.input.bem), pd.read_csv(snakemake.input.bem_asperities)
 tables = loop.collect(blocks, bem_history)

@@ -4,10 +4,11 @@ import shutil
 from pathlib import Path
 
 from runin import histories, provenance, summary
-from runin import scenario as scn
 from runin.histories import residual_rows
+from runin.resolve import load_resolved
+from runin.models.static_contact.metrics import static_metrics
 
-name, case, derived = scn.load_resolved(snakemake.input.resolved)
+name, case, derived = load_resolved(snakemake.input.resolved)
 runs = [Path(p) for p in snakemake.input.runs]
 out = snakemake.output
 x_max = 3.0 * case["mesh"]["zone_half_width"]
@@ -28,7 +29,7 @@ for run, prefix in zip(runs, controls):
     for vtu in sorted(run.glob("field_*.vtu")):
         shutil.copyfile(vtu, fields / f"{prefix}_{vtu.name.replace('field_', 'step_')}")
 
-metrics = summary.static_metrics(case, derived, history)
+metrics = static_metrics(case, derived, history)
 metrics["control"] = controls[0]
 for run, control in zip(runs[1:], controls[1:]):
     other = histories.step_history(run, case["dimension"])

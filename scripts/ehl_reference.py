@@ -3,9 +3,9 @@ import json
 from pathlib import Path
 
 from runin import ehl, provenance
-from runin import scenario as scn
+from runin.resolve import load_resolved
 
-name, case, derived = scn.load_resolved(snakemake.input.resolved)
+name, case, derived = load_resolved(snakemake.input.resolved)
 check_path = Path(snakemake.output.check)
 film, check = ehl.solve(case, derived, check_path.parent / "ehl", Path(snakemake.log[0]))
 film.to_csv(snakemake.output.film, index=False)

@@ -4,9 +4,9 @@ import json
 from pathlib import Path
 
 from runin import friction, provenance
-from runin import scenario as scn
+from runin.resolve import load_resolved
 
-name, case, derived = scn.load_resolved(snakemake.input.resolved)
+name, case, derived = load_resolved(snakemake.input.resolved)
 table, summary, lines = friction.effect(case, Path(snakemake.output.work), snakemake.params.profile)
 table.to_csv(snakemake.output.table, index=False)
 lines.to_csv(snakemake.output.lines, index=False)

@@ -2,8 +2,8 @@
 import json
 
 import pandas as pd
+from runin.models.giwm import plots
 
-from runin import plots
 
 summaries = [json.loads(open(p).read()) for p in snakemake.input.summaries]
 histories = [pd.read_csv(p) for p in snakemake.input.histories]

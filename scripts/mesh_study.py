@@ -4,10 +4,11 @@ from pathlib import Path
 
 import pandas as pd
 
-from runin import histories, plots
-from runin import scenario as scn
+from runin import histories
+from runin.resolve import load_resolved
+from runin.models.static_contact import plots
 
-name, case, derived = scn.load_resolved(snakemake.input.resolved)
+name, case, derived = load_resolved(snakemake.input.resolved)
 size_col = histories.size_column(case["dimension"])
 hertz_p0 = derived["hertz_max_pressure"]
 hertz_b = derived["hertz_half_width" if case["dimension"] == "plane_strain" else "hertz_radius"]

@@ -2,8 +2,8 @@
 import json
 
 import pandas as pd
+from runin.models.giwm import plots
 
-from runin import plots
 
 summary = json.loads(open(snakemake.input.summary).read())
 plots.wear_history(snakemake.output.wear, pd.read_csv(snakemake.input.history), summary["metrics"]["running_in_end"],

@@ -2,8 +2,8 @@
 import json
 
 import pandas as pd
+from runin.models.lubrication import plots
 
-from runin import plots
 
 summary = json.loads(open(snakemake.input.summary).read())
 title = f"{summary['scenario']}: load-sharing model"

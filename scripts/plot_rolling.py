@@ -2,8 +2,8 @@
 import json
 
 import pandas as pd
+from runin.models.rolling import plots
 
-from runin import plots
 
 summary = json.loads(open(snakemake.input.summary).read())
 plots.rolling(snakemake.output.plot, pd.read_csv(snakemake.input.profiles), summary,

@@ -3,17 +3,18 @@ import json
 
 import pandas as pd
 
-from runin import plots
-from runin import scenario as scn
+from runin.resolve import load_resolved
+from runin.models.rough_rolling_sliding import plots
+from runin import plotting
 
 summary = json.loads(open(snakemake.input.summary).read())
 title = f"{summary['scenario']}: rolling-sliding wear of a rough ball"
 plots.rough_rolling_sliding(snakemake.output.wear, pd.read_csv(snakemake.input.history), summary, title)
 plots.asperity_histories(snakemake.output.asperities, pd.read_csv(snakemake.input.asperities),
                          pd.read_csv(snakemake.input.bem_asperities), summary, title)
-_, case, _ = scn.load_resolved(snakemake.input.resolved)
+_, case, _ = load_resolved(snakemake.input.resolved)
 pitch = case["roughness"]["pitch"]
-plots.pressure_maps(snakemake.output.maps, pd.read_csv(snakemake.input.pressure), title,
+plotting.pressure_maps(snakemake.output.maps, pd.read_csv(snakemake.input.pressure), title,
                     labels={"1": (0.0, 0.0), "2": (-pitch, 0.0), "3": (pitch, 0.0), "4 (5 mirrored)": (0.0, pitch)})
 plots.worn_asperities(snakemake.output.profiles, pd.read_csv(snakemake.input.profiles), case["roughness"]["pitch"],
                       title)

@@ -1,10 +1,11 @@
 """Snakemake job: plots of a static contact scenario."""
 import pandas as pd
 
-from runin import histories, plots
-from runin import scenario as scn
+from runin import histories
+from runin.resolve import load_resolved
+from runin.models.static_contact import plots
 
-name, case, derived = scn.load_resolved(snakemake.input.resolved)
+name, case, derived = load_resolved(snakemake.input.resolved)
 history = pd.read_csv(snakemake.input.history)
 out = snakemake.output
 plots.pressure(out.pressure, pd.read_csv(snakemake.input.pressure), history, derived, f"{name}: contact pressure")

@@ -3,9 +3,9 @@ import json
 from pathlib import Path
 
 from runin import provenance, rolling
-from runin import scenario as scn
+from runin.resolve import load_resolved
 
-name, case, derived = scn.load_resolved(snakemake.input.resolved)
+name, case, derived = load_resolved(snakemake.input.resolved)
 timing = rolling.solve(case, derived, Path(snakemake.output.run), Path(snakemake.log[0]))
 timing["job_s"] = provenance.process_age()
 Path(snakemake.output.timing).write_text(json.dumps(timing))

@@ -7,9 +7,9 @@ import json
 from pathlib import Path
 
 from runin import provenance, static_contact
-from runin import scenario as scn
+from runin.resolve import load_resolved
 
-name, case, derived = scn.load_resolved(snakemake.input[0])
+name, case, derived = load_resolved(snakemake.input[0])
 role = snakemake.params.role
 workdir = Path(snakemake.output[0])
 control, peak = static_contact.peak_load(case)

@@ -4,7 +4,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from runin import analytic, plots
+from runin import analytic
+from runin.models.static_contact import plots
 
 rows = []
 for path in snakemake.input:

@@ -6,8 +6,9 @@ from pathlib import Path
 
 from runin import provenance, rolling_sliding, rough_rolling_sliding, rough_sliding_wear, sliding_wear
 from runin import scenario as scn
+from runin.resolve import load_resolved
 
-name, case, derived = scn.load_resolved(snakemake.input.resolved)
+name, case, derived = load_resolved(snakemake.input.resolved)
 k = int(snakemake.wildcards.block)
 out = Path(snakemake.output.state).parent
 previous = Path(snakemake.input.previous[0]).parent if k > 1 else None

@@ -4,7 +4,8 @@ import math
 import pandas as pd
 import pytest
 
-from runin import analytic, giwm
+from runin import analytic
+from runin.models.giwm import model as giwm
 
 F, R, K_D = 0.2, 0.794, 13.5e-12  # N, mm, mm^2/N (ch4_pin_hegadekatte)
 E_STAR = analytic.contact_modulus(304e3, 0.24, 304e3, 0.24)

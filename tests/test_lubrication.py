@@ -5,13 +5,14 @@ import pytest
 
 from runin import lubrication as lub
 from runin import scenario as scn
+from runin.resolve import resolve
 
 CASES = ("ch5_lubricated_case1", "ch5_lubricated_case2")
 
 
 def model(name="ch5_lubricated_case1"):
     raw = scn.load_scenario_files(scn.ROOT / "config" / "scenarios")[name]
-    case, derived = scn.resolve(name, raw)
+    case, derived = resolve(name, raw)
     return case, derived, lub.model_of(case, derived)
 
 

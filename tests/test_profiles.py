@@ -9,6 +9,7 @@ import pytest
 from conftest import MINIMAL_SCENARIO
 from runin import checks, histories
 from runin import scenario as scn
+from runin.resolve import resolve
 
 
 def solve(raw, workdir):
@@ -48,5 +49,5 @@ def test_bad_profile_file_names_the_key(tmp_path, content, expected):
     raw = copy.deepcopy(MINIMAL_SCENARIO)
     raw["geometry"]["counterface_profile"] = str(path)
     with pytest.raises(scn.ScenarioError) as error:
-        scn.resolve("profile_case", raw)
+        resolve("profile_case", raw)
     assert "geometry.counterface_profile" in str(error.value) and expected in str(error.value)

@@ -16,6 +16,7 @@ from hypothesis import assume, given, settings
 
 from conftest import BITWISE, MINIMAL_SCENARIO, QUICK_RUN, ROOT, run_workflow
 from runin import scenario as scn
+from runin.resolve import resolve
 
 CSVS = ("history.csv", "profiles.csv", "pressure.csv", "stress_depth.csv")
 WALL_TIMES = {"freefem_s", "meshing_s"}  # columns of wall-clock seconds
@@ -137,7 +138,7 @@ def test_malformed_values_are_refused_with_scenario_and_key(key, value):
     raw = copy.deepcopy(MINIMAL_SCENARIO)
     scn.put(raw, key, value)
     with pytest.raises(scn.ScenarioError) as error:
-        scn.resolve("fuzzed_case", raw)
+        resolve("fuzzed_case", raw)
     assert "fuzzed_case" in str(error.value)
     assert error.value.key == key or key.startswith(error.value.key + "."), (key, error.value.key)
 
@@ -151,7 +152,7 @@ def test_unknown_keys_are_refused_with_their_name(name, section):
     raw = copy.deepcopy(MINIMAL_SCENARIO)
     scn.put(raw, f"{section}.{name}" if section else name, 1.0)
     with pytest.raises(scn.ScenarioError, match="unknown key") as error:
-        scn.resolve("fuzzed_case", raw)
+        resolve("fuzzed_case", raw)
     assert "fuzzed_case" in str(error.value) and name in str(error.value)
 
 
@@ -166,5 +167,5 @@ def test_empty_or_malformed_roughness_files_are_refused_with_scenario_and_key(tm
     path.write_text(content)
     raw = dict(copy.deepcopy(MINIMAL_SCENARIO), roughness={"kind": "file", "path": str(path), "spacing": "1 um"})
     with pytest.raises(scn.ScenarioError) as error:
-        scn.resolve("fuzzed_case", raw)
+        resolve("fuzzed_case", raw)
     assert "fuzzed_case" in str(error.value) and error.value.key == "roughness.path"

@@ -10,6 +10,7 @@ import yaml
 
 from runin import histories
 from runin import scenario as scn
+from runin.resolve import load_resolved, resolve
 
 
 def test_pipeline_writes_the_rolling_results(quick_results):
@@ -23,7 +24,7 @@ def test_pipeline_writes_the_rolling_results(quick_results):
     assert quick_results.path("user_rolling", "rolling.png").exists()
     # The reported step: the scenario's fraction of the contact half width, and the
     # counterface's move between the rolling steps of the history.
-    case = scn.load_resolved(quick_results.path("user_rolling", "resolved.yaml"))[1]
+    case = load_resolved(quick_results.path("user_rolling", "resolved.yaml"))[1]
     assert metrics["rolling_step_to_contact_half_width"] == pytest.approx(case["solver"]["rolling_step_fraction"])
     history = pd.read_csv(quick_results.path("user_rolling", "history.csv"))
     moves = history.groupby("pass")["counterface_x_mm"].diff().abs()
@@ -46,7 +47,7 @@ def test_the_rough_block_has_its_asperity_rows_and_elements_that_resolve_one_asp
     raw = yaml.safe_load((scn.ROOT / "config" / "scenarios" / "ch3_rolling_rough2d.yaml").read_text())
     raw.pop("sweep")
     raw["load"]["interference_ratio"] = ratio
-    case, derived = scn.resolve("rough", raw, "quick")
+    case, derived = resolve("rough", raw, "quick")
     x, z = derived["body_profile"]
     assert z.max() == pytest.approx(0.0, abs=1e-15) and z.min() == pytest.approx(-0.2, abs=1e-12)
     summits = x[np.flatnonzero((z[1:-1] > z[:-2]) & (z[1:-1] >= z[2:])) + 1]
@@ -90,7 +91,7 @@ def test_force_controlled_rolling_converges_where_the_translated_start_cycles(tm
     raw["load"] = {"normal_force": "350 N/mm", "passes": 1}
     raw["mesh"] = {"elements_per_contact": 4}
     raw["solver"] = {"rolling_step_fraction": 0.5}
-    case, derived = scn.resolve("force_rolling", raw, "quick")
+    case, derived = resolve("force_rolling", raw, "quick")
     case["motion"]["rolling_distance"] = 6.0 * derived["contact_size_estimate"]
     rolling.solve(case, derived, tmp_path, tmp_path / "freefem.log")
     steps = pd.read_csv(tmp_path / "steps.tsv", sep="\t")
@@ -110,7 +111,7 @@ def _roll_rough_row(fraction: float, folder) -> tuple[dict, int]:
     raw.pop("sweep")
     raw["load"].update(interference_ratio=9, passes=1)
     raw.update(mesh={"elements_per_contact": 3}, solver={"rolling_step_fraction": fraction})
-    case, derived = scn.resolve("rough_cutback", raw, "quick")
+    case, derived = resolve("rough_cutback", raw, "quick")
     rolling.solve(case, derived, folder, folder / "freefem.log")
     profile = histories.read_solver_profile(folder)
     return rolling.collect(case, derived, folder)[2]["passes"][0], int(profile["cut_back_steps"])

@@ -8,13 +8,13 @@ import pytest
 
 from conftest import shipped
 from runin import histories, rolling
-from runin import scenario as scn
+from runin.resolve import resolve
 
 
 def _rough3d(force: str, profile: str = "quick"):
     raw = shipped("ch3_ball_rough3d", **{"load.normal_force": force})
     raw.pop("sweep")
-    return scn.resolve("rough3d", raw, profile)
+    return resolve("rough3d", raw, profile)
 
 
 def test_the_strip_is_the_seeded_surface_at_its_ra_and_both_profiles_draw_the_same_one():
@@ -70,7 +70,7 @@ def test_the_rolling_ball_wears_the_strip_by_archards_law_and_keeps_its_plastic_
     from conftest import JAMARI_SMALL
     name = "jamari_small"
     metrics = ball_rough3d_results.metrics(name)
-    case, derived = scn.resolve(name, shipped("ch5_jamari_rolling_sliding", **JAMARI_SMALL), "quick")
+    case, derived = resolve(name, shipped("ch5_jamari_rolling_sliding", **JAMARI_SMALL), "quick")
     run = ball_rough3d_results.path(name, "work/rolling")
     last = pd.read_csv(run / "steps.tsv", sep="\t")["step"].iloc[-1]
     nodes = pd.read_csv(run / f"surface_{last:04d}.txt", sep=r"\s+")
@@ -97,7 +97,7 @@ def test_the_bordered_cg_corrections_reach_the_factorised_solution(ball_rough3d_
     raw = shipped("ch3_ball_rough3d", **{"load.normal_force": "0.5 N", "load.passes": 2,
                                          "motion.rolling_distance": "0.08 mm"})
     raw.pop("sweep")
-    case, derived = scn.resolve(name, raw, "quick")
+    case, derived = resolve(name, raw, "quick")
     run_freefem = rolling.run_freefem
     monkeypatch.setattr(rolling, "run_freefem",
                         lambda script, options, log: run_freefem(script, {**options, "pcgTol": 0.0}, log))

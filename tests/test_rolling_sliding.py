@@ -8,6 +8,7 @@ import pandas as pd
 import pytest
 
 from runin import rolling_sliding, wear
+from runin.resolve import resolve
 
 CASE = "table51"
 
@@ -92,12 +93,12 @@ def test_saved_revolutions_end_the_blocks_and_a_contradicting_block_count_is_ref
     from conftest import ROOT
     from runin import scenario as scn
     raw = yaml.safe_load((ROOT / "config" / "scenarios" / "ch5_fe_table52.yaml").read_text())
-    case, _ = scn.resolve("ch5_fe_table52", raw, "quick")
+    case, _ = resolve("ch5_fe_table52", raw, "quick")
     assert rolling_sliding.block_edges(case) == [0, 3000, 6000, 10000] and case["solver"]["wear_blocks"] == 3
     raw["solver"] = {"wear_blocks": 5}
     with pytest.raises(scn.ScenarioError, match=r"solver\.wear_blocks.*expected 3"):
-        scn.resolve("ch5_fe_table52", raw, "quick")
+        resolve("ch5_fe_table52", raw, "quick")
     raw = yaml.safe_load((ROOT / "config" / "scenarios" / "ch5_fe_table51.yaml").read_text())
     raw["material"]["yield_stress"] = "1 GPa"
     with pytest.raises(scn.ScenarioError, match=r"material\.yield_stress.*plastic body is not implemented"):
-        scn.resolve("ch5_fe_table51", raw, "quick")
+        resolve("ch5_fe_table51", raw, "quick")

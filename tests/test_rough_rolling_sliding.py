@@ -11,13 +11,14 @@ from runin import bem
 from runin import rough_rolling_sliding as rough
 from runin import scenario as scn
 from runin.wear import Compliance
+from runin.resolve import load_resolved, resolve
 
 CASE = "ch5_rough_artificial"
 
 
 def fresh_loop(results):
     """The fresh ball's loop on the compliance of the run's first block."""
-    _, case, derived = scn.load_resolved(results.path(CASE, "resolved.yaml"))
+    _, case, derived = load_resolved(results.path(CASE, "resolved.yaml"))
     block = results.path(CASE, "work/wear/block_01/fe/compliance.npz")
     comp = Compliance(**dict(np.load(block)))
     loop = rough.loop_of(case, derived, rough.fe_nodes(comp, case["mesh"]["contact_size"]))
@@ -104,7 +105,7 @@ def test_halving_the_increments_changes_the_wear_by_under_1_percent(rough_rollin
 def test_a_rough_ball_needs_spherical_asperities():
     raw = rough_ball(**{"roughness.shape": "cylindrical"})
     with pytest.raises(scn.ScenarioError, match="roughness.*spherical"):
-        scn.resolve("rough_ridges", raw, "quick")
+        resolve("rough_ridges", raw, "quick")
 
 
 
@@ -114,7 +115,7 @@ def test_a_fresh_summit_is_hertzian_at_its_own_load():
     curvatures at the load it carries (the other asperities change its load, not its shape).
     The area counts whole grid cells, about half a cell too many round its edge."""
     raw = rough_ball(**{"mesh.elements_per_pitch": 24})
-    case, derived = scn.resolve("fine_summits", raw, "full")
+    case, derived = resolve("fine_summits", raw, "full")
     loop, solve = bem.rough_model(case, derived)
     fresh = np.zeros((loop.m, loop.n_rows))
     table = rough.asperity_table(loop, solve(loop.gap(0, fresh), None), fresh)

@@ -8,6 +8,7 @@ from conftest import rough_pin
 
 from runin import rough_sliding_wear as rough
 from runin import scenario as scn
+from runin.resolve import load_resolved, resolve
 
 PINS = ("ch4_rough_pin_artificial", "ch4_rough_pin_real", "rough_pin_half_steps", "rough_pin_fine_summit")
 
@@ -17,7 +18,7 @@ def test_the_worn_tip_holds_the_volume_of_archards_law(rough_pin_results):
     holds k_D F s (thesis eq. 4.1): the wear lands on the nodes whose pressure made it, with
     their areas; and the FE solve at each block start gives the compliance solve's pressure."""
     for name in PINS:
-        _, case, _ = scn.load_resolved(rough_pin_results.path(name, "resolved.yaml"))
+        _, case, _ = load_resolved(rough_pin_results.path(name, "resolved.yaml"))
         metrics = rough_pin_results.metrics(name)
         worn = pd.read_csv(sorted(rough_pin_results.path(name, "work/wear").glob("block_*/worn.csv"))[-1])
         h = case["mesh"]["contact_size"]
@@ -64,7 +65,7 @@ def test_the_neighbours_enter_when_the_centre_has_worn_down_to_them(rough_pin_re
     centre's wear) passes that plus the sinking of the flat's surface under them due to the
     centre's load (a point load's F / (pi E* r), 2.4 % of it; measured: the step before
     0.75 % below, the entry 0.22 % below); the centre cap carries less from then on."""
-    _, case, derived = scn.load_resolved(rough_pin_results.path("ch4_rough_pin_artificial", "resolved.yaml"))
+    _, case, derived = load_resolved(rough_pin_results.path("ch4_rough_pin_artificial", "resolved.yaml"))
     history = pd.read_csv(rough_pin_results.path("ch4_rough_pin_artificial", "history.csv"))
     asperities = pd.read_csv(rough_pin_results.path("ch4_rough_pin_artificial", "asperities.csv"))
     pitch, R, F = case["roughness"]["pitch"], case["geometry"]["radius"], case["load"]["normal_force"]
@@ -125,12 +126,12 @@ def test_the_ascent_splits_two_joined_summits_at_their_saddle():
 def test_a_rough_pin_refuses_what_it_cannot_model(tmp_path):
     """A plastic rough pin, a height map file and contradicting cap sizes stop with the key."""
     with pytest.raises(scn.ScenarioError, match="material.yield_stress"):
-        scn.resolve("p", rough_pin(**{"material.yield_stress": "1 GPa"}), "quick")
+        resolve("p", rough_pin(**{"material.yield_stress": "1 GPa"}), "quick")
     grid = tmp_path / "tip.txt"
     grid.write_text("0 1 0\n1 2 1\n0 1 0\n")
     with pytest.raises(scn.ScenarioError, match="roughness.kind"):
-        scn.resolve("p", rough_pin(roughness={"kind": "file", "path": str(grid), "spacing": "1 um"}), "quick")
+        resolve("p", rough_pin(roughness={"kind": "file", "path": str(grid), "spacing": "1 um"}), "quick")
     with pytest.raises(scn.ScenarioError, match="roughness.edge_spacing"):
-        scn.resolve("p", rough_pin(**{"roughness.pitch": "40 um"}), "quick")
+        resolve("p", rough_pin(**{"roughness.pitch": "40 um"}), "quick")
     with pytest.raises(scn.ScenarioError, match="no cap height"):
-        scn.resolve("p", rough_pin(**{"roughness.Ra": "50 um"}), "quick")
+        resolve("p", rough_pin(**{"roughness.Ra": "50 um"}), "quick")

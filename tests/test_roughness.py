@@ -8,6 +8,7 @@ import yaml
 from conftest import MINIMAL_SCENARIO, run_workflow
 from runin import roughness as rough
 from runin import scenario as scn
+from runin.resolve import resolve
 
 
 @pytest.mark.parametrize("make", [
@@ -80,7 +81,7 @@ def _with_roughness(tmp_path, content: str, name: str = "map.csv") -> dict:
                                                ("1 2\nnan 3\n", "finite")])
 def test_bad_height_maps_are_refused_naming_the_key(tmp_path, content, expected):
     with pytest.raises(scn.ScenarioError) as error:
-        scn.resolve("rough_case", _with_roughness(tmp_path, content))
+        resolve("rough_case", _with_roughness(tmp_path, content))
     assert error.value.key == "roughness.path" and expected in str(error.value)
     assert "rough_case" in str(error.value)
 
@@ -96,7 +97,7 @@ def test_bad_height_maps_are_refused_naming_the_key(tmp_path, content, expected)
 ])
 def test_incomplete_roughness_is_refused_naming_the_key(spec, key):
     with pytest.raises(scn.ScenarioError) as error:
-        scn.resolve("rough_case", dict(MINIMAL_SCENARIO, roughness=spec))
+        resolve("rough_case", dict(MINIMAL_SCENARIO, roughness=spec))
     assert error.value.key == key
 
 

@@ -7,6 +7,8 @@ import yaml
 from conftest import MINIMAL_SCENARIO, ROOT
 from runin import scenario as scn
 from runin.units import to_solver
+from runin import models
+from runin.resolve import dump, resolve
 
 
 def test_units_convert_to_solver_units_once():
@@ -30,7 +32,7 @@ def test_invalid_value_names_scenario_key_and_expectation(key, value, expected):
     raw = copy.deepcopy(MINIMAL_SCENARIO)
     scn.put(raw, key, value)
     with pytest.raises(scn.ScenarioError) as error:
-        scn.resolve("user_case", raw)
+        resolve("user_case", raw)
     message = str(error.value)
     assert "user_case" in message and key in message and expected in message
 
@@ -39,7 +41,7 @@ def test_missing_model_is_named():
     raw = copy.deepcopy(MINIMAL_SCENARIO)
     del raw["model"]
     with pytest.raises(scn.ScenarioError, match="model"):
-        scn.resolve("user_case", raw)
+        resolve("user_case", raw)
 
 
 def test_elastic_counterface_is_refused_for_a_plastic_body():
@@ -47,11 +49,11 @@ def test_elastic_counterface_is_refused_for_a_plastic_body():
     raw["material"]["yield_stress"] = "1 GPa"
     raw["counterface"] = {"E": "210 GPa", "nu": 0.3}
     with pytest.raises(scn.ScenarioError, match="counterface"):
-        scn.resolve("user_case", raw)
+        resolve("user_case", raw)
 
 
 def test_contract_keys_alone_resolve_to_defaults_from_the_hertz_width():
-    case, derived = scn.resolve("user_case", MINIMAL_SCENARIO)
+    case, derived = resolve("user_case", MINIMAL_SCENARIO)
     b = derived["hertz_half_width"]
     assert case["mesh"]["contact_size"] == pytest.approx(b / 12)
     assert case["geometry"]["width"] > 20 * b and case["geometry"]["depth"] > 20 * b
@@ -59,8 +61,8 @@ def test_contract_keys_alone_resolve_to_defaults_from_the_hertz_width():
 
 
 def test_dumped_scenario_resolves_to_the_same_case():
-    case, derived = scn.resolve("user_case", MINIMAL_SCENARIO, "quick")
-    again, derived_again = scn.resolve("user_case", yaml.safe_load(yaml.safe_dump(scn.dump(case))))
+    case, derived = resolve("user_case", MINIMAL_SCENARIO, "quick")
+    again, derived_again = resolve("user_case", yaml.safe_load(yaml.safe_dump(dump(case))))
     assert again == case and derived_again == derived
 
 
@@ -68,12 +70,12 @@ def test_rolling_track_in_half_widths_becomes_the_distance_and_excludes_it():
     raw = yaml.safe_load((ROOT / "config" / "scenarios" / "ch3_rolling_smooth.yaml").read_text())
     raw.pop("sweep")
     raw["motion"] = {"rolling_half_widths": 30}
-    case, derived = scn.resolve("track", copy.deepcopy(raw), "quick")
+    case, derived = resolve("track", copy.deepcopy(raw), "quick")
     assert case["motion"]["rolling_distance"] == pytest.approx(30 * derived["contact_size_estimate"])
     assert "rolling_half_widths" not in case["motion"]
     raw["motion"]["rolling_distance"] = "5 mm"
     with pytest.raises(scn.ScenarioError, match="motion.rolling_half_widths.*not both"):
-        scn.resolve("track", raw, "quick")
+        resolve("track", raw, "quick")
 
 
 def test_sweep_expands_into_named_members():
@@ -91,7 +93,7 @@ def test_every_shipped_static_scenario_resolves_in_both_profiles():
     assert {"ch3_hertz_line", "ch3_critical_line", "ch3_repeated_static"} <= set(static)
     for name, raw in static.items():
         for profile in ("full", "quick"):
-            scn.resolve(name, raw, profile)
+            resolve(name, raw, profile)
 
 
 def test_every_shipped_scenario_passes_the_schema_and_its_units():
@@ -99,6 +101,4 @@ def test_every_shipped_scenario_passes_the_schema_and_its_units():
     assert len([n for n in shipped if "__" not in n]) >= 22
     for name, raw in shipped.items():
         case = scn.validate(name, raw)
-        if case["model"] not in scn.IMPLEMENTED_MODELS:
-            with pytest.raises(scn.ScenarioError, match="not implemented"):
-                scn.resolve(name, raw)
+        assert models.family(case) in models.FAMILIES

@@ -7,6 +7,7 @@ import pytest
 import yaml
 
 from runin import analytic, histories
+from runin.resolve import resolve
 
 CONTRACT_HISTORY = {"step", "pass", "interference_um", "max_pressure_MPa", "mean_pressure_MPa",
                     "max_von_mises_MPa", "max_equivalent_plastic_strain", "residual_depth_um"}
@@ -146,7 +147,6 @@ def test_the_forces_and_the_tangent_from_the_strain_matrices_are_the_assembled_o
     and -checkTangent 1 it also assembles both integrals, and they agree to round-off, on a
     sphere indented to 5 omega_c (hoop strains in axisymmetry, plane strain, P1 tetrahedra in 3D)."""
     from conftest import shipped
-    from runin import scenario as scn
     from runin import static_contact
     from runin.freefem import run as run_freefem
     raw = shipped("val_kogut_etsion", **{"load.interference_ratio": 5, "dimension": dimension,
@@ -154,7 +154,7 @@ def test_the_forces_and_the_tangent_from_the_strain_matrices_are_the_assembled_o
     raw.pop("sweep")
     if dimension == "3d":
         raw["geometry"]["kind"] = "sphere_on_flat"
-    case, derived = scn.resolve("forces_check", raw, "quick")
+    case, derived = resolve("forces_check", raw, "quick")
     static_contact.build_mesh(case, derived, tmp_path / "mesh.msh")
     static_contact.write_program(static_contact.program(case, derived, "displacement", case["load"]["interference"]),
                                  tmp_path / "program.txt")

@@ -14,8 +14,10 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from . import analytic, giwm
+from . import analytic
+from .models.giwm import model as giwm
 from .validation import HERTZ, bound, comparison
+from .resolve import resolve
 
 JOHNSON = "Johnson, Contact Mechanics (1985), section 9.4: frictionless line rolling"
 E_AL, NU_AL = 70e3, 0.32  # the thesis' aluminium [MPa]
@@ -112,7 +114,7 @@ def lubrication_model(workdir: Path | None = None) -> list[dict]:
     scenarios = scn.load_scenario_files(scn.ROOT / "config" / "scenarios")
     rows = []
     for name in ("ch5_lubricated_case1", "ch5_lubricated_case2"):
-        case, derived = scn.resolve(name, scenarios[name])
+        case, derived = resolve(name, scenarios[name])
         contact, asperities, surface = lub.model_of(case, derived)
         sharing = lub.share_load(contact, asperities, surface)
         film = contact.force * (1 - sharing.asperity_fraction)
@@ -180,9 +182,8 @@ def solved_history(name: str, raw: dict, workdir: Path, profile: str = "quick"):
     """(case, derived, history) of a static scenario solved in `workdir` under its own
     control (force or interference) and peak."""
     from . import histories, static_contact
-    from . import scenario as scn
 
-    case, derived = scn.resolve(name, raw, profile)
+    case, derived = resolve(name, raw, profile)
     control, peak = static_contact.peak_load(case)
     static_contact.solve(case, derived, workdir, control, peak)
     return case, derived, histories.step_history(workdir, case["dimension"])
@@ -256,9 +257,8 @@ def johnson_case(p0_to_k: float) -> dict:
 def rolled_passes(workdir: Path, p0_to_k: float) -> pd.DataFrame:
     """Per-pass metrics of johnson_case(p0_to_k) (rolling.collect's 'passes')."""
     from . import rolling
-    from . import scenario as scn
 
-    case, derived = scn.resolve("johnson", johnson_case(p0_to_k), "quick")
+    case, derived = resolve("johnson", johnson_case(p0_to_k), "quick")
     rolling.solve(case, derived, workdir, workdir / "freefem.log")
     return pd.DataFrame(rolling.collect(case, derived, workdir)[2]["passes"])
 

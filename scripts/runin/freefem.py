@@ -20,6 +20,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from .provenance import direct_solver
+
 ROOT = Path(__file__).resolve().parents[2]
 FREEFEM_DIR = ROOT / "freefem"
 FREEFEM_LOADPATH = "/usr/lib/freefem++"
@@ -33,19 +35,6 @@ _spent = {"seconds": 0.0, "runs": 0}
 def spent() -> dict:
     """{'seconds', 'runs'} of every FreeFEM run of this process so far."""
     return dict(_spent)
-
-
-#: The sparse direct solver of the contact solves: 'mumps' (default, fast; repeats to
-#: round-off) or 'umfpack' (repeats to the last bit); set by the workflow's `direct_solver`.
-DIRECT_SOLVERS = ("mumps", "umfpack")
-
-
-def direct_solver() -> str:
-    """The direct solver this process's FreeFEM runs use (RUNIN_DIRECT_SOLVER, default mumps)."""
-    solver = os.environ.get("RUNIN_DIRECT_SOLVER", "mumps")
-    if solver not in DIRECT_SOLVERS:
-        raise FreeFemError(f"RUNIN_DIRECT_SOLVER = {solver!r}: expected one of {DIRECT_SOLVERS}")
-    return solver
 
 
 class FreeFemError(RuntimeError):
@@ -154,16 +143,6 @@ def run(script: str, options: dict, log: Path, threads: int = 1) -> float:
         tail = text.strip().splitlines()[-3:]
         raise FreeFemError(f"FreeFEM {script} failed with status {status}; log: {log}\n  " + "\n  ".join(tail))
     return elapsed
-
-
-def version() -> str:
-    """Version of the installed FreeFEM package (Debian), or 'unknown'."""
-    try:
-        out = subprocess.run(["dpkg-query", "-W", "-f", "${Version}", "freefem++"], capture_output=True,
-                             text=True, stdin=subprocess.DEVNULL, timeout=30)
-        return out.stdout.strip() or "unknown"
-    except (OSError, subprocess.SubprocessError):
-        return "unknown"
 
 
 def write_height_map(path: Path, heights, x0: float, y0: float, spacing: float) -> None:

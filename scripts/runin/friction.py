@@ -31,7 +31,7 @@ import numpy as np
 import pandas as pd
 
 from . import analytic, histories, static_contact
-from . import scenario as scn
+from .resolve import resolve
 
 # The twin is loaded in one step and lifted off: the pin is elastic and fully sliding, so its
 # state at full load does not depend on the path (two load steps gave the same metrics within
@@ -67,7 +67,7 @@ def hamilton_edge_stress(p0: float, nu: float, mu: float) -> float:
 def solved(case: dict, mu: float, workdir: Path, profile: str) -> dict:
     """Solve the twin at `mu` in `workdir`; its peak-load surface cut, lines and metrics."""
     raw = twin_scenario(case, mu)
-    twin, derived = scn.resolve("pin_friction", raw, profile)
+    twin, derived = resolve("pin_friction", raw, profile)
     timing = static_contact.solve(twin, derived, workdir, "force", twin["load"]["normal_force"])
     steps = pd.read_csv(workdir / "steps.tsv", sep="\t")
     peak = twin["solver"]["load_steps"]  # the saved step at full load

@@ -4,10 +4,8 @@ from __future__ import annotations
 import importlib.metadata
 import os
 import platform
+import subprocess
 from pathlib import Path
-
-from .freefem import direct_solver
-from .freefem import version as freefem_version
 
 PACKAGES = ("numpy", "pandas", "scipy", "gmsh", "meshio", "pint", "snakemake", "matplotlib", "pyvista", "jsonschema",
             "SurfaceTopography")
@@ -31,3 +29,26 @@ def process_age() -> float:
     fields = Path("/proc/self/stat").read_text().rsplit(")", 1)[1].split()
     start = int(fields[19]) / os.sysconf("SC_CLK_TCK")  # field 22 of proc(5), starttime
     return float(Path("/proc/uptime").read_text().split()[0]) - start
+
+
+#: The sparse direct solver of the contact solves: 'mumps' (default, fast; repeats to
+#: round-off) or 'umfpack' (repeats to the last bit); set by the workflow's `direct_solver`.
+DIRECT_SOLVERS = ("mumps", "umfpack")
+
+
+def direct_solver() -> str:
+    """The direct solver this process's FreeFEM runs use (RUNIN_DIRECT_SOLVER, default mumps)."""
+    solver = os.environ.get("RUNIN_DIRECT_SOLVER", "mumps")
+    if solver not in DIRECT_SOLVERS:
+        raise ValueError(f"RUNIN_DIRECT_SOLVER = {solver!r}: expected one of {DIRECT_SOLVERS}")
+    return solver
+
+
+def freefem_version() -> str:
+    """Version of the installed FreeFEM package (Debian), or 'unknown'."""
+    try:
+        out = subprocess.run(["dpkg-query", "-W", "-f", "${Version}", "freefem++"], capture_output=True,
+                             text=True, stdin=subprocess.DEVNULL, timeout=30)
+        return out.stdout.strip() or "unknown"
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"

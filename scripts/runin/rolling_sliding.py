@@ -302,7 +302,7 @@ def collect(case: dict, derived: dict, blocks: list[Path], bem_history: pd.DataF
     revolutions, x_mm, y_mm, p_MPa), profiles (the worn ball across the rolling direction at
     the same states) and remesh (pressure change at each block start against the previous
     block end)."""
-    from . import giwm
+    from .models.giwm import model as giwm
 
     R, F = case["geometry"]["radius"], case["load"]["normal_force"]
     R_y = radii(case)[1]

@@ -18,12 +18,10 @@ import jsonschema
 import yaml
 
 from . import analytic
-from .units import SOLVER_UNITS, QuantityError, to_solver
+from .units import QuantityError, to_solver
 
 ROOT = Path(__file__).resolve().parents[2]
 SCHEMA_PATH = ROOT / "config" / "schema" / "scenario.schema.yaml"
-IMPLEMENTED_MODELS = {"static_contact", "giwm_sliding", "giwm_rolling_sliding", "lubricated_running_in",
-                      "sliding_wear", "rolling_contact", "rolling_sliding_wear"}
 
 #: Physical kind of every quantity key (dotted path); the normal force depends on the dimension.
 QUANTITY_KINDS = {
@@ -213,7 +211,7 @@ def validate(name: str, raw) -> dict:
 
 # --------------------------------------------------------------------------- defaults
 
-def _hardening_table(name: str, case: dict) -> tuple[list[list[float]], float] | None:
+def hardening_table(name: str, case: dict) -> tuple[list[list[float]], float] | None:
     """Yield curve [[plastic strain, stress MPa], ...] and its slope past the last row [MPa]
     (0 for a tabulated curve, H for linear hardening), or None for an elastic body."""
     material = case["material"]
@@ -244,109 +242,6 @@ def _hardening_table(name: str, case: dict) -> tuple[list[list[float]], float] |
     return [[0.0, yield_stress]], 0.0
 
 
-def _static_defaults(name: str, case: dict, profile: str) -> dict:
-    """Defaults of a static_contact scenario; returns the derived analytic values (solver units)."""
-    if case["model"] == "static_contact" and is_rough(case):
-        raise ScenarioError(name, "roughness", case["roughness"],
-                            "not implemented in this version: static_contact presses smooth bodies")
-    dimension = case.get("dimension")
-    geometry = case["geometry"]
-    kind = geometry["kind"]
-    allowed = {"plane_strain": {"cylinder_on_flat", "pin_on_flat"},
-               "axisymmetric": {"sphere_on_flat", "pin_on_flat"}, "3d": {"sphere_on_flat"}}
-    if dimension not in allowed:
-        raise ScenarioError(name, "dimension", dimension, "static_contact runs in plane_strain, axisymmetric or 3d")
-    if kind not in allowed[dimension]:
-        raise ScenarioError(name, "geometry.kind", kind, f"expected one of {sorted(allowed[dimension])} in {dimension}")
-    if "radius" not in geometry:
-        raise ScenarioError(name, "geometry.radius", None, "required key is missing (a length, e.g. '4.76 mm')")
-    R = geometry["radius"]
-    material = case["material"]
-    nu = material["nu"]
-    yield_curve = _hardening_table(name, case)
-    table = yield_curve[0] if yield_curve else None
-    E_star = _contact_modulus(name, case)
-    if isinstance(case["counterface"], dict) and table is not None:
-        raise ScenarioError(name, "counterface", case["counterface"],
-                            "an elastic counterface is folded into the contact modulus, which holds for "
-                            "elastic bodies only: use 'rigid' with a plastic body")
-    line = dimension == "plane_strain"
-    load = case.setdefault("load", {})
-    given = [k for k in ("normal_force", "interference", "interference_ratio") if k in load]
-    if len(given) != 1:
-        raise ScenarioError(name, "load", load, "expected exactly one of normal_force, interference, interference_ratio")
-    derived = {"contact_modulus": E_star, "body_modulus": E_star * (1.0 - nu**2)}
-    if material.get("yield_stress") is not None:
-        Y = material["yield_stress"]
-        if line:
-            green = analytic.green_line_critical(R, E_star, nu, Y)
-            derived.update(critical_interference=green.interference, critical_half_width=green.half_width,
-                           critical_force=green.force_per_length)
-        else:
-            ke = analytic.kogut_etsion_critical(R, E_star, nu, Y)
-            derived.update(critical_interference=ke.interference, critical_force=ke.force)
-    if "interference_ratio" in load:
-        if "critical_interference" not in derived:
-            raise ScenarioError(name, "load.interference_ratio", load["interference_ratio"],
-                                "needs material.yield_stress (omega_c depends on it)")
-        load["interference"] = load.pop("interference_ratio") * derived["critical_interference"]
-        case.setdefault("reference", {})["interference_ratio"] = load["interference"] / derived["critical_interference"]
-    if "normal_force" in load:
-        F = load["normal_force"]
-        if line:
-            hz = analytic.hertz_line(F, R, E_star, nu)
-            size = hz.half_width
-            derived.update(hertz_half_width=hz.half_width, hertz_max_pressure=hz.max_pressure)
-        else:
-            hz = analytic.hertz_point(F, R, E_star)
-            size = hz.radius
-            derived.update(hertz_radius=hz.radius, hertz_max_pressure=hz.max_pressure, hertz_approach=hz.approach)
-        overlap = size
-    else:
-        delta = load["interference"]
-        overlap = math.sqrt(2.0 * R * delta)  # the geometric overlap: no contact is wider
-        size = 0.7 * overlap if line else math.sqrt(R * delta)
-    derived["contact_size_estimate"] = size
-    load.setdefault("passes", 1)
-
-    res = PROFILES[profile]
-    mesh = case.setdefault("mesh", {})
-    n = mesh.setdefault("elements_per_contact", res["elements_per_contact"])
-    mesh.setdefault("contact_size", size / n)
-    mesh.setdefault("zone_half_width", 1.3 * max(size, overlap if table is not None else size))
-    mesh.setdefault("zone_depth", mesh["zone_half_width"])
-    # Plastic zones reach about three contact half widths deep (omega* = 9): grade slowly.
-    mesh.setdefault("grading", 0.1 if table is not None else 0.3)
-    span = 40.0 * mesh["zone_half_width"]
-    if kind == "pin_on_flat":
-        geometry.setdefault("width", min(span, 0.5 * R) * (1 if dimension == "axisymmetric" else 2))
-        geometry.setdefault("depth", min(span, R))
-    else:
-        # 3D: a quarter block, graded sooner (the element count grows with the cube of the span).
-        solid = dimension == "3d"
-        geometry.setdefault("width", span * (2 if line else 1) * (0.75 if solid else 1))
-        geometry.setdefault("depth", span * (0.75 if solid else 1))
-    half_width = geometry["width"] / 2 if line else geometry["width"]
-    if mesh["zone_half_width"] >= half_width:
-        raise ScenarioError(name, "geometry.width", geometry["width"],
-                            f"expected a body wider than the contact zone ({mesh['zone_half_width']:.4g} mm each side)")
-    mesh.setdefault("far_size", min(half_width, geometry["depth"]) / 8.0)
-
-    solver = case.setdefault("solver", {})
-    solver.setdefault("controls", ["force" if "normal_force" in load else "displacement"])
-    plastic = table is not None
-    solver.setdefault("load_steps", res["load_steps"] if plastic else 1)
-    solver.setdefault("unload_steps", res["unload_steps"] if plastic else 0)
-    solver.setdefault("tolerance", 1e-9)
-    solver.setdefault("max_iterations", 60)
-    output = case.setdefault("output", {})
-    output.setdefault("depth_line", min(3.0 * mesh["zone_half_width"], 0.9 * geometry["depth"]))
-    output.setdefault("vtk", True)
-    derived["hardening_table"] = table
-    derived["hardening_tail_slope"] = yield_curve[1] if yield_curve else None
-    return derived
-
-
 PROFILE_KEYS = ("counterface_profile", "body_profile")
 
 
@@ -363,7 +258,7 @@ def check_roughness(name: str, case: dict, key: str = "roughness") -> None:
     kind = spec["kind"]
     if kind == "artificial" and "edge_spacing" in spec:  # caps set by their spacing and Ra
         for part in ("radius", "Ra"):
-            _required(name, case, f"{key}.{part}", "'25 um'")
+            required(name, case, f"{key}.{part}", "'25 um'")
         try:
             derived_caps = [float(v) for v in rough.caps_from_ra(spec["radius"], spec["edge_spacing"], spec["Ra"])]
         except rough.RoughnessError as error:
@@ -376,7 +271,7 @@ def check_roughness(name: str, case: dict, key: str = "roughness") -> None:
         spec["height"], spec["pitch"] = derived_caps
     if kind == "artificial":
         for part in ("radius", "height", "pitch"):
-            _required(name, case, f"{key}.{part}", "'0.2 mm'")
+            required(name, case, f"{key}.{part}", "'0.2 mm'")
         try:
             rough.asperity_rows((4, 1), spec["pitch"] / 4, spec["radius"], spec["height"], spec["pitch"],
                                 spec.get("shape", "spherical"))
@@ -426,14 +321,14 @@ def read_profile(name: str, key: str, path_text: str):
     return x, z
 
 
-def _required(name: str, case: dict, key: str, example: str):
+def required(name: str, case: dict, key: str, example: str):
     value = get(case, key)
     if value is None:
         raise ScenarioError(name, key, None, f"required key is missing (e.g. {example})")
     return value
 
 
-def _contact_modulus(name: str, case: dict) -> float:
+def contact_modulus(name: str, case: dict) -> float:
     material = case["material"]
     counterface = case.setdefault("counterface", "rigid")
     if isinstance(counterface, dict):
@@ -441,24 +336,7 @@ def _contact_modulus(name: str, case: dict) -> float:
     return analytic.contact_modulus(material["E"], material["nu"])
 
 
-def _giwm_defaults(name: str, case: dict, profile: str) -> dict:
-    """Defaults of a giwm_sliding scenario (a pin on a flat); returns the derived values."""
-    if case["geometry"]["kind"] != "pin_on_flat":
-        raise ScenarioError(name, "geometry.kind", case["geometry"]["kind"], "giwm_sliding models a pin_on_flat")
-    if case.get("dimension", "axisymmetric") != "axisymmetric":
-        raise ScenarioError(name, "dimension", case["dimension"], "giwm_sliding is axisymmetric (a pin)")
-    R = _required(name, case, "geometry.radius", "'5 mm'")
-    F = _required(name, case, "load.normal_force", "'15 N'")
-    _required(name, case, "motion.sliding_distance", "'100 m'")
-    _wear_rate(name, case)
-    case.setdefault("solver", {}).setdefault("wear_step_fraction", PROFILES[profile]["wear_step_fraction"])
-    E_star = _contact_modulus(name, case)
-    hz = analytic.hertz_point(F, R, E_star)
-    return {"contact_modulus": E_star, "hertz_radius": hz.radius, "hertz_max_pressure": hz.max_pressure,
-            "hertz_approach": hz.approach}
-
-
-def _smooth_elastic_only(name: str, case: dict, loop: str) -> None:
+def smooth_elastic_only(name: str, case: dict, loop: str) -> None:
     """Refuse a rough or a plastic body in a wear loop that runs smooth elastic ones."""
     if is_rough(case):
         raise ScenarioError(name, "roughness", case["roughness"],
@@ -468,270 +346,11 @@ def _smooth_elastic_only(name: str, case: dict, loop: str) -> None:
                             f"the {loop} of a plastic body is not implemented in this version")
 
 
-def _spherical_asperities_only(name: str, case: dict) -> None:
-    """The rough rolling-sliding loop (runin.rough_rolling_sliding): an elastic ball with
-    spherical artificial asperities."""
-    spec = case["roughness"]
-    if spec.get("kind") != "artificial" or spec.get("shape", "spherical") != "spherical":
-        raise ScenarioError(name, "roughness", spec, "not implemented in this version: the rough rolling-sliding "
-                            "wear loop runs artificial spherical asperities ({kind: artificial, radius, height, pitch})")
-    if case["material"].get("yield_stress") is not None:
-        raise ScenarioError(name, "material.yield_stress", case["material"]["yield_stress"],
-                            "the rolling-sliding wear loop of a plastic body is not implemented in this version")
-
-
-def _sliding_defaults(name: str, case: dict, profile: str) -> dict:
-    """Defaults of a sliding_wear scenario (an elastic axisymmetric pin on a flat): those of its
-    static contact, plus the blocks and the increment control of the wear loop."""
-    if is_rough(case) and case.get("dimension") == "3d":
-        return _rough_sliding_defaults(name, case, profile)
-    if case["geometry"]["kind"] != "pin_on_flat" or case.get("dimension") != "axisymmetric":
-        raise ScenarioError(name, "dimension", case.get("dimension"),
-                            "not implemented in this version: sliding_wear runs an axisymmetric pin_on_flat")
-    _smooth_elastic_only(name, case, "sliding wear loop")
-    _required(name, case, "load.normal_force", "'15 N'")
-    _required(name, case, "motion.sliding_distance", "'100 m'")
-    _wear_rate(name, case)
-    derived = _static_defaults(name, case, profile)
-    case["mesh"].setdefault("wear_zone_factor", 2.0)
-    solver = case["solver"]
-    solver.setdefault("wear_blocks", PROFILES[profile]["wear_blocks"])
-    solver.setdefault("stability_factor", 0.5)
-    solver.setdefault("wear_step_fraction", PROFILES[profile]["wear_step_fraction"])
-    return derived
-
-
-def _rolling_defaults(name: str, case: dict, profile: str) -> dict:
-    """Defaults of a rolling_contact scenario (a rigid cylinder rolling on a smooth or rough
-    block in plane strain): those of its static contact, plus the track and its increment,
-    and for a rough block its profile (derived body_profile, summits at height 0) with an
-    element size that resolves the contact of one asperity."""
-    if case.get("counterface", "rigid") != "rigid":
-        raise ScenarioError(name, "counterface", case["counterface"], "rolling_contact rolls a rigid cylinder or ball")
-    if case.get("dimension") == "3d" and case["geometry"]["kind"] == "sphere_on_flat":
-        return _rolling3d_defaults(name, case, profile)
-    if case.get("dimension") != "plane_strain" or case["geometry"]["kind"] != "cylinder_on_flat":
-        raise ScenarioError(name, "dimension", case.get("dimension"),
-                            "not implemented in this version: rolling_contact rolls a cylinder_on_flat in plane_strain "
-                            "or a sphere_on_flat in 3d")
-    rough = case.get("roughness", "none")
-    if rough != "none" and "body_profile" in case["geometry"]:
-        raise ScenarioError(name, "roughness", rough, "give roughness or geometry.body_profile, not both")
-    sized = {key: key in case.get("mesh", {}) for key in ("contact_size", "zone_depth", "grading")}
-    derived = _static_defaults(name, case, profile)
-    b = derived["contact_size_estimate"]
-    distance = _track_length(name, case, b, "'2 mm'")
-    if distance + 8.0 * b > case["geometry"]["width"]:
-        raise ScenarioError(name, "motion.rolling_distance", distance,
-                            f"expected a track that leaves 4 contact widths to each side of the block "
-                            f"(width {case['geometry']['width']:.4g} mm)")
-    case["solver"].setdefault("rolling_step_fraction", PROFILES[profile]["rolling_step_fraction"])
-    if rough != "none":
-        _rough_rolling_defaults(name, case, derived, sized)
-    return derived
-
-
-def _track_length(name: str, case: dict, half_width: float, example: str) -> float:
-    """The rolled track per pass [mm]: motion.rolling_distance, or motion.rolling_half_widths
-    times the contact half width (3D: radius) of the Hertz estimate, `half_width` [mm], which
-    then becomes motion.rolling_distance (the resolved scenario keeps the distance only)."""
-    motion = case.get("motion", {})
-    if "rolling_half_widths" in motion:
-        if "rolling_distance" in motion:
-            raise ScenarioError(name, "motion.rolling_half_widths", motion["rolling_half_widths"],
-                                "give motion.rolling_distance or motion.rolling_half_widths, not both")
-        motion["rolling_distance"] = motion.pop("rolling_half_widths") * half_width
-    return _required(name, case, "motion.rolling_distance", f"{example}, or motion.rolling_half_widths: 30")
-
-
-def _rolling3d_defaults(name: str, case: dict, profile: str) -> dict:
-    """Defaults of a rigid ball rolling over a smooth or rough elastic-plastic block in 3D
-    (runin.rolling): the ball's Hertz contact (radius a), a whole block with a gridded fine
-    zone over the track and the rough strip beside it, and the rolling step. A rough block
-    carries a synthetic Gaussian surface, drawn at correlation_length / 8 over the strip
-    (runin.rolling.strip_map): elements of two samples (quick: four), a strip of half width
-    max(2 a, 3 correlation lengths), a zone 4 elements deep graded at 0.3. Smooth: the
-    static contact's elements per contact over 1.5 a. The block reaches 20 a (at least 4
-    strip half widths) beyond the zone on every side, as deep. Rolling step:
-    rolling_step_fraction a, at least rolling_step_min_elements (default one) elements. Ramps
-    of 4 load steps (quick 2)."""
-    spec = case.get("roughness", "none")
-    if is_rough(case) and (spec["kind"] != "synthetic" or "correlation_length" not in spec):
-        raise ScenarioError(name, "roughness", spec, "not implemented in this version: a 3D rolling block carries a "
-                            "synthetic Gaussian surface (kind synthetic with a correlation_length)")
-    given = set(case.get("mesh", {})) | {f"geometry.{key}" for key in case["geometry"]}
-    given |= {f"output.{key}" for key in case.get("output", {})}
-    solver = case.setdefault("solver", {})
-    solver.setdefault("load_steps", 2 if profile == "quick" else 4)
-    derived = _static_defaults(name, case, profile)
-    a, mesh, geometry = derived["contact_size_estimate"], case["mesh"], case["geometry"]
-    distance = _track_length(name, case, a, "'0.3 mm'")
-    if is_rough(case):
-        sample = spec["correlation_length"] / 8.0
-        unit = 4.0 * sample  # the quick element: both profiles mesh and draw the same strip
-        if "contact_size" not in given:
-            mesh["contact_size"] = sample * (4.0 if profile == "quick" else 2.0)
-        strip = max(2.0 * a, 3.0 * spec["correlation_length"])
-    else:
-        unit, strip = mesh["contact_size"], 1.5 * a
-    h = mesh["contact_size"]
-    if "zone_half_width" not in given:
-        mesh["zone_half_width"] = unit * math.ceil(strip / unit - 1e-9)
-    w = mesh["zone_half_width"]
-    derived["zone_length"] = unit * math.ceil((0.5 * distance + w) / unit - 1e-9)  # the zone's half length
-    if "zone_depth" not in given:
-        mesh["zone_depth"] = 4.0 * h
-    if "grading" not in given:
-        mesh["grading"] = 0.3
-    margin = max(20.0 * a, 4.0 * w)
-    for key in ("width", "depth"):  # the block's half extent along x and y, and its depth
-        if f"geometry.{key}" not in given:
-            geometry[key] = derived["zone_length"] + margin
-    if geometry["width"] < derived["zone_length"] + 4.0 * a:
-        raise ScenarioError(name, "geometry.width", geometry["width"], f"expected a block reaching 4 contact radii "
-                            f"beyond the fine zone ({derived['zone_length'] + 4.0 * a:.4g} mm from the track middle)")
-    if "far_size" not in given:
-        mesh["far_size"] = geometry["width"] / 4.0
-    solver.setdefault("rolling_step_fraction", PROFILES[profile]["rolling_step_fraction"])
-    solver.setdefault("rolling_step_min_elements", 1.0)
-    if "output.depth_line" not in given:
-        case["output"]["depth_line"] = min(4.0 * a, 0.9 * geometry["depth"])
-    return derived
-
-
-def _rough_rolling_defaults(name: str, case: dict, derived: dict, sized: dict) -> None:
-    """Element size and profile of a rough rolling block. Artificial rows: the contact of one
-    asperity with the cylinder (radius 1/R' = 1/R + 1/R_as, 0.7 times the geometric overlap
-    at the interference, or the Hertz width at the force) sizes the elements (over the
-    elements per contact), the rolling step and a fine zone four such widths deep; random and
-    measured surfaces: their sample spacing sizes the elements. The profile spans the block,
-    with a summit of the rows at the middle of the track (x = 0)."""
-    import numpy as np
-
-    from . import roughness as rough
-
-    spec, mesh = case["roughness"], case["mesh"]
-    R, load = case["geometry"]["radius"], case["load"]
-    if spec["kind"] == "artificial":
-        r_eff = 1.0 / (1.0 / R + 1.0 / spec["radius"])
-        if "interference" in load:
-            size = 0.7 * math.sqrt(2.0 * r_eff * load["interference"])
-        else:
-            size = analytic.hertz_line(load["normal_force"], r_eff, derived["contact_modulus"],
-                                       case["material"]["nu"]).half_width
-        derived["contact_size_estimate"] = min(derived["contact_size_estimate"], size)
-        if not sized["zone_depth"]:
-            mesh["zone_depth"] = 4.0 * size
-        if not sized["grading"]:  # the plastic zone of an asperity lies inside that zone
-            mesh["grading"] = 0.3
-        size = size / mesh["elements_per_contact"]
-        spacing = size / 2.0
-    elif "correlation_length" in spec:
-        spacing = spec["correlation_length"] / 8.0
-    else:  # self-affine, or a map (whose own spacing line_profile keeps)
-        spacing = (spec.get("long_cutoff") or 64.0 * mesh["contact_size"]) / 64.0
-    width = case["geometry"]["width"]
-    try:
-        derived["body_profile"] = rough.line_profile(spec, -0.5 * width, width, spacing, summit_at=0.0)
-    except rough.RoughnessError as error:
-        raise ScenarioError(name, "roughness", spec, str(error)) from None
-    if spec["kind"] != "artificial":  # elements of two samples
-        x = derived["body_profile"][0]
-        size = 2.0 * float(np.median(np.diff(x)))
-    if not sized["contact_size"]:
-        mesh["contact_size"] = min(mesh["contact_size"], size)
-
-
-def _rough_sliding_defaults(name: str, case: dict, profile: str) -> dict:
-    """Defaults of a rough pin in 3D (runin.rough_sliding_wear): an elastic pin with
-    artificial caps or a synthetic surface on its tip, sliding on a flat of like material.
-    The contact grid's spacing resolves the roughness (artificial: pitch / elements_per_pitch
-    (20, quick 10); synthetic: correlation_length / 8, quick / 4), and the grid spans
-    mesh.zone_half_width either side of the apex, in whole spacings (artificial: 1.35
-    pitches, so that the diagonal neighbours of the centre cap lie inside; synthetic:
-    sqrt(2 R 2 Rq), where the pin's curvature lowers the surface by twice its Rq, in whole
-    quick spacings, so that both profiles mesh the same surface); a full block (no symmetry),
-    x and y in [-8, 8] zone half widths, 8 deep."""
-    if case["geometry"]["kind"] != "pin_on_flat":
-        raise ScenarioError(name, "geometry.kind", case["geometry"]["kind"], "a rough sliding pin is a pin_on_flat")
-    if case["material"].get("yield_stress") is not None:
-        raise ScenarioError(name, "material.yield_stress", case["material"]["yield_stress"],
-                            "the rough pin's wear loop of a plastic body is not implemented in this version")
-    spec = case["roughness"]
-    if spec["kind"] == "artificial" and spec.get("shape", "spherical") != "spherical":
-        raise ScenarioError(name, "roughness.shape", spec.get("shape"), "a rough pin carries spherical caps")
-    if spec["kind"] == "synthetic" and "correlation_length" not in spec:
-        raise ScenarioError(name, "roughness.correlation_length", None, "not implemented in this version: a rough "
-                            "pin's synthetic surface is Gaussian (give its correlation_length, a length)")
-    if spec["kind"] == "file":
-        raise ScenarioError(name, "roughness.kind", "file", "not implemented in this version: a rough pin takes "
-                            "artificial caps or a synthetic surface")
-    R = _required(name, case, "geometry.radius", "'0.794 mm'")
-    F = _required(name, case, "load.normal_force", "'200 mN'")
-    _required(name, case, "motion.sliding_distance", "'20 m'")
-    _wear_rate(name, case)
-    E_star = _contact_modulus(name, case)
-    hz = analytic.hertz_point(F, R, E_star)
-    mesh = case.setdefault("mesh", {})
-    quick = profile == "quick"
-    if spec["kind"] == "artificial":
-        mesh.setdefault("elements_per_pitch", 10 if quick else 20)
-        mesh.setdefault("contact_size", spec["pitch"] / mesh["elements_per_pitch"])
-        half = 1.35 * spec["pitch"]
-        unit = mesh["contact_size"]
-    else:  # every sample of the surface, or every second (rough_sliding_wear.SAMPLES_PER_CORRELATION)
-        sample = spec["correlation_length"] / 8.0
-        mesh.setdefault("contact_size", sample * (2.0 if quick else 1.0))
-        k = round(mesh["contact_size"] / sample)
-        if k < 1 or abs(k * sample - mesh["contact_size"]) > 1e-9 * sample:
-            raise ScenarioError(name, "mesh.contact_size", mesh["contact_size"],
-                                f"expected a multiple of the surface's sample spacing, correlation_length / 8 = {sample!r} mm")
-        rq = spec.get("Rq", math.sqrt(math.pi / 2.0) * spec.get("Ra", 0.0))
-        half = math.sqrt(4.0 * R * rq)
-        unit = 2.0 * sample  # the zone in whole quick spacings: every profile meshes the same surface
-    h = mesh["contact_size"]
-    zone = unit * math.ceil(mesh.get("zone_half_width", half) / unit - 1e-9)
-    mesh["zone_half_width"] = h * math.ceil(zone / h - 1e-9)  # whole spacings
-    mesh.setdefault("zone_depth", 4.0 * h)
-    mesh.setdefault("grading", 0.3)
-    geometry = case["geometry"]
-    geometry.setdefault("width", 8.0 * mesh["zone_half_width"])
-    geometry.setdefault("depth", geometry["width"])
-    mesh.setdefault("far_size", geometry["width"] / 4.0)
-    solver = case.setdefault("solver", {})
-    solver.setdefault("wear_blocks", 1 if quick else 4)  # a block start's FE solve gives fields only
-    solver.setdefault("stability_factor", 0.5)
-    solver.setdefault("wear_step_fraction", PROFILES[profile]["rolling_sliding_increment_fraction"])
-    solver.setdefault("increment_fraction", PROFILES[profile]["rolling_sliding_increment_fraction"])
-    solver.setdefault("tolerance", 1e-10)
-    solver.setdefault("max_iterations", 60)
-    case.setdefault("output", {}).setdefault("vtk", True)
-    # the flat block of Young's modulus E* (1 - nu^2) and the pin's nu has the contact modulus E*
-    return {"contact_modulus": E_star, "body_modulus": E_star * (1.0 - case["material"]["nu"] ** 2),
-            "hertz_radius": hz.radius, "hertz_max_pressure": hz.max_pressure, "hertz_approach": hz.approach}
-
-
-def _giwm_rolling_defaults(name: str, case: dict, profile: str) -> dict:
-    """Defaults of a giwm_rolling_sliding scenario (a ball on a cylinder); returns the derived
-    values, the slip = |V1 - V2| / V1 among them (from motion.slip where V2 is not given)."""
-    if case["geometry"]["kind"] != "ball_on_cylinder":
-        raise ScenarioError(name, "geometry.kind", case["geometry"]["kind"], "giwm_rolling_sliding models a ball_on_cylinder")
-    R = _required(name, case, "geometry.radius", "'4 mm'")
-    R_c = _required(name, case, "geometry.counter_radius", "'4 mm'")
-    F = _required(name, case, "load.normal_force", "'300 N'")
-    slip = _slip(name, case)
-    case.setdefault("solver", {}).setdefault("wear_step_fraction", PROFILES[profile]["wear_step_fraction"])
-    E_star = _contact_modulus(name, case)
-    hz = analytic.hertz_elliptic(F, *analytic.crossed_radii(R, R_c), E_star)
-    return {"contact_modulus": E_star, "hertz_semi_axis_x": hz.semi_axis_x, "hertz_semi_axis_y": hz.semi_axis_y,
-            "hertz_max_pressure": hz.max_pressure, "hertz_approach": hz.approach, "slip": slip}
-
-
-def _slip(name: str, case: dict) -> float:
+def slip_ratio(name: str, case: dict) -> float:
     """slip = |V1 - V2| / V1 of a rolling-sliding scenario (body 1 the worn one), from
     motion.slip where V2 is not given; checks the revolutions and the wear rate too."""
-    V1 = _required(name, case, "motion.velocity_1", "'800 mm/s'")
-    _required(name, case, "motion.revolutions", "2000")
+    V1 = required(name, case, "motion.velocity_1", "'800 mm/s'")
+    required(name, case, "motion.revolutions", "2000")
     motion = case["motion"]
     if not V1 > 0:
         raise ScenarioError(name, "motion.velocity_1", V1, "expected a positive surface speed of the worn ball")
@@ -745,110 +364,11 @@ def _slip(name: str, case: dict) -> float:
         raise ScenarioError(name, "motion.slip", None, "required (or motion.velocity_2): slip = |V1 - V2| / V1")
     if not slip > 0:
         raise ScenarioError(name, "motion.slip", slip, "expected a positive slip (no slip, no wear)")
-    _wear_rate(name, case)
+    wear_rate(name, case)
     return slip
 
 
-def _rolling_wear_defaults(name: str, case: dict, profile: str) -> dict:
-    """Defaults of a rigid ball rolling with slip over a rough elastic-plastic flat, the worn
-    body (ch5_jamari_rolling_sliding; runin.rolling with wear): each revolution is one pass
-    over the track (load.passes = motion.revolutions), and every rolling step wears the
-    strip by Archard's law over the step's sliding distance, dh = k_D p slip dx (eq. 5.3:
-    the flat's points slide slip dx while the contact moves dx over them); otherwise the
-    defaults of the 3D rolling model."""
-    if case.get("dimension") != "3d":
-        raise ScenarioError(name, "dimension", case.get("dimension"), "a ball rolling on a worn flat runs in 3d")
-    if case.get("counterface", "rigid") != "rigid":
-        raise ScenarioError(name, "counterface", case["counterface"], "the ball on a plastic worn flat is rigid")
-    slip = _slip(name, case)
-    revolutions = case["motion"]["revolutions"]
-    if revolutions != int(revolutions) or revolutions < 1:
-        raise ScenarioError(name, "motion.revolutions", revolutions, "expected a whole number of passes (>= 1)")
-    load = case.setdefault("load", {})
-    if load.get("passes", revolutions) != revolutions:
-        raise ScenarioError(name, "load.passes", load["passes"], "one pass per revolution: give motion.revolutions only")
-    load["passes"] = int(revolutions)
-    derived = _rolling3d_defaults(name, case, profile)
-    derived["slip"] = slip
-    return derived
-
-
-def _rolling_sliding_defaults(name: str, case: dict, profile: str) -> dict:
-    """Defaults of a rolling_sliding_wear scenario (an elastic ball or ellipsoid, the worn
-    body, on a cylinder, in 3D with the equivalent modulus): the Hertz contact of the gap's
-    principal radii, a quarter block about 30 lateral semi-axes wide with a gridded fine zone
-    (elements per contact along the short semi-axis a_x), the blocks and the increment
-    control of the wear loop (runin.rolling_sliding). With artificial asperities
-    (runin.rough_rolling_sliding): a half block 30 Hertz semi-axes wide, its zone's grid
-    elements_per_pitch spacings per asperity pitch. A sphere_on_flat: a rigid ball on a
-    rough elastic-plastic flat (_rolling_wear_defaults)."""
-    geometry = case["geometry"]
-    if geometry["kind"] == "sphere_on_flat":
-        return _rolling_wear_defaults(name, case, profile)
-    kinds = {"ball_on_cylinder", "ellipsoid_on_cylinder"}
-    if geometry["kind"] not in kinds:
-        raise ScenarioError(name, "geometry.kind", geometry["kind"], f"rolling_sliding_wear models one of {sorted(kinds)}")
-    if case.get("dimension") != "3d":
-        raise ScenarioError(name, "dimension", case.get("dimension"), "rolling_sliding_wear runs in 3d")
-    rough = is_rough(case)
-    if rough:
-        _spherical_asperities_only(name, case)
-    else:
-        _smooth_elastic_only(name, case, "rolling-sliding wear loop")
-    R = _required(name, case, "geometry.radius", "'4 mm'")
-    R_c = _required(name, case, "geometry.counter_radius", "'4 mm'")
-    if geometry["kind"] == "ellipsoid_on_cylinder":
-        _required(name, case, "geometry.radius_y", "'125 mm'")
-    F = _required(name, case, "load.normal_force", "'300 N'")
-    slip = _slip(name, case)
-    if not float(case["motion"]["revolutions"]).is_integer():
-        raise ScenarioError(name, "motion.revolutions", case["motion"]["revolutions"], "expected whole revolutions")
-    E_star = _contact_modulus(name, case)
-    hz = analytic.hertz_elliptic(F, *analytic.crossed_radii(R, R_c, geometry.get("radius_y")), E_star)
-    res = PROFILES[profile]
-    mesh = case.setdefault("mesh", {})
-    if rough:  # asperity level: the grid divides the pitch; a thin fine layer under the zone
-        n = mesh.setdefault("elements_per_pitch", res["elements_per_pitch"])
-        mesh.setdefault("contact_size", case["roughness"]["pitch"] / n)
-        mesh.setdefault("zone_depth", 4.0 * mesh["contact_size"])
-        mesh.setdefault("grading", 0.3)
-        factor = 2.5  # the asperities' approach spreads the contact beyond Hertz' ellipse
-    else:
-        n = mesh.setdefault("elements_per_contact", res["elements_per_contact"])
-        mesh.setdefault("contact_size", hz.semi_axis_x / n)
-        mesh.setdefault("grading", 0.15)
-        factor = 1.3
-    mesh.setdefault("zone_factor_x", factor)
-    mesh.setdefault("zone_factor_y", factor)
-    span = 30.0 * (1.0 if rough else mesh["zone_factor_y"]) * max(hz.semi_axis_x, hz.semi_axis_y)
-    geometry.setdefault("width", span)
-    geometry.setdefault("depth", span)
-    mesh.setdefault("far_size", geometry["width"] / 8.0)
-    solver = case.setdefault("solver", {})
-    saved = get(case, "output.saved_revolutions")
-    if saved:
-        total = int(case["motion"]["revolutions"])
-        if max(saved) > total:
-            raise ScenarioError(name, "output.saved_revolutions", saved,
-                                f"expected revolutions within the run (motion.revolutions = {total})")
-        blocks = len(set(saved) | {total})  # each saved state ends a block
-        if solver.setdefault("wear_blocks", blocks) != blocks:
-            raise ScenarioError(name, "solver.wear_blocks", solver["wear_blocks"],
-                                f"expected {blocks}: the saved revolutions end the blocks")
-    solver.setdefault("wear_blocks", res["rolling_sliding_blocks"])
-    solver.setdefault("increment_fraction", res["rolling_sliding_increment_fraction"])
-    solver.setdefault("stability_factor", 0.5)
-    solver.setdefault("wear_step_fraction", res["wear_step_fraction"])
-    solver.setdefault("tolerance", 1e-9)
-    solver.setdefault("max_iterations", 60)
-    case.setdefault("output", {}).setdefault("vtk", True)
-    nu = case["material"]["nu"]
-    return {"contact_modulus": E_star, "body_modulus": E_star * (1.0 - nu**2), "hertz_semi_axis_x": hz.semi_axis_x,
-            "hertz_semi_axis_y": hz.semi_axis_y, "hertz_max_pressure": hz.max_pressure, "hertz_approach": hz.approach,
-            "slip": slip}
-
-
-def _wear_rate(name: str, case: dict) -> float:
+def wear_rate(name: str, case: dict) -> float:
     """k_D [mm^2/N]: wear.specific_wear_rate, or wear.coefficient / material.hardness."""
     wear = case.setdefault("wear", {})
     if "specific_wear_rate" not in wear:
@@ -859,137 +379,5 @@ def _wear_rate(name: str, case: dict) -> float:
     return wear["specific_wear_rate"]
 
 
-def _rq(name: str, case: dict, key: str) -> float:
-    """Rq [mm] of a Gaussian surface given by its Ra (Rq = sqrt(pi/2) Ra)."""
-    rough = case.get(key)
-    if not isinstance(rough, dict) or rough.get("kind") != "synthetic" or "Ra" not in rough:
-        raise ScenarioError(name, key, rough, "expected {kind: synthetic, Ra: '0.5 um', seed: 1}")
-    return math.sqrt(math.pi / 2.0) * rough["Ra"]
-
-
-def _lubricated_defaults(name: str, case: dict, profile: str) -> dict:
-    """Defaults of a lubricated_running_in scenario (two rollers); returns the derived values."""
-    if case["geometry"]["kind"] != "two_rollers":
-        raise ScenarioError(name, "geometry.kind", case["geometry"]["kind"], "lubricated_running_in models two_rollers")
-    R1 = _required(name, case, "geometry.radius", "'43 mm'")
-    R2 = _required(name, case, "geometry.counter_radius", "'17 mm'")
-    _required(name, case, "geometry.length", "'2.7 mm'")
-    _required(name, case, "load.normal_force", "'40 N'")
-    _required(name, case, "material.hardness", "'7 GPa'")
-    for key, example in (("motion.velocity_1", "'0.8 m/s'"), ("motion.velocity_2", "'1.2 m/s'"),
-                         ("motion.duration", "'3600 s'"), ("lubricant.viscosity", "'0.0283 Pa*s'"),
-                         ("lubricant.pressure_viscosity_index", "0.6"),
-                         ("lubricant.roelands_reference_pressure", "'196.1 MPa'"),
-                         ("lubricant.roelands_limit_viscosity", "'6.315e-5 Pa*s'"),
-                         ("roughness.summit_radius", "'74 um'"), ("roughness.summit_density", "'734 mm^-2'")):
-        _required(name, case, key, example)
-    if not case["motion"]["velocity_1"] > 0:
-        raise ScenarioError(name, "motion.velocity_1", case["motion"]["velocity_1"],
-                            "expected a positive surface speed of the worn roller")
-    if not case["motion"]["velocity_1"] + case["motion"]["velocity_2"] > 0:
-        raise ScenarioError(name, "motion.velocity_2", case["motion"]["velocity_2"],
-                            "expected a positive entrainment speed (velocity_1 + velocity_2 > 0)")
-    if not isinstance(case.get("counterface"), dict):
-        raise ScenarioError(name, "counterface", case.get("counterface"), "expected the elastic roller {E: ..., nu: ...}")
-    _wear_rate(name, case)
-    solver = case.setdefault("solver", {})
-    # Here the fraction of Rq that the most-worn summit class loses per step.
-    solver.setdefault("wear_step_fraction", PROFILES[profile]["asperity_wear_fraction"])
-    solver.setdefault("height_classes", PROFILES[profile]["height_classes"])
-    solver.setdefault("ehl_nodes", PROFILES[profile]["ehl_nodes"])
-    solver.setdefault("ehl_inlet", -12.0)
-    solver.setdefault("ehl_outlet", 2.0)
-    E_star = _contact_modulus(name, case)
-    R = R1 * R2 / (R1 + R2)
-    w = case["load"]["normal_force"] / case["geometry"]["length"]
-    hz = analytic.hertz_line(w, R, E_star, case["material"]["nu"])
-    composite = math.hypot(_rq(name, case, "roughness"), _rq(name, case, "counter_roughness"))
-    return {"contact_modulus": E_star, "reduced_radius": R, "hertz_half_width": hz.half_width,
-            "hertz_max_pressure": hz.max_pressure, "composite_rq": composite}
-
-
-def _apply_quick(name: str, raw: dict) -> dict:
-    raw = copy.deepcopy(raw)
-    for key, value in (raw.pop("quick", None) or {}).items():
-        put(raw, key, value)
-    return raw
-
-
-def resolve(name: str, raw: dict, profile: str = "full") -> tuple[dict, dict]:
-    """Validated scenario with every default filled in (solver units), and its derived values."""
-    if profile not in PROFILES:
-        raise ScenarioError(name, "profile", profile, f"expected one of {sorted(PROFILES)}")
-    source = _apply_quick(name, raw) if profile == "quick" else copy.deepcopy(raw)
-    source.pop("quick", None)
-    case = validate(name, source)
-    model = case["model"]
-    if model not in IMPLEMENTED_MODELS:
-        raise ScenarioError(name, "model", model,
-                            f"not implemented in this version; available: {sorted(IMPLEMENTED_MODELS)}")
-    if "sweep" in case:
-        raise ScenarioError(name, "sweep", case["sweep"], "a sweep runs through its members, not itself")
-    defaults = {"giwm_sliding": _giwm_defaults, "giwm_rolling_sliding": _giwm_rolling_defaults,
-                "rolling_contact": _rolling_defaults,
-                "lubricated_running_in": _lubricated_defaults,
-                "sliding_wear": _sliding_defaults, "rolling_sliding_wear": _rolling_sliding_defaults}
-    for key in ("roughness", "counter_roughness"):
-        check_roughness(name, case, key)
-    derived = defaults.get(model, _static_defaults)(name, case, profile)
-    for key in PROFILE_KEYS:
-        if key in case["geometry"]:
-            derived[key] = read_profile(name, f"geometry.{key}", case["geometry"][key])
-    return case, derived
-
-
 # --------------------------------------------------------------------------- output
 
-def _with_unit(value: float, kind: str) -> str:
-    return f"{value!r} {SOLVER_UNITS[kind]}".strip()
-
-
-def dump(case: dict) -> dict:
-    """The scenario with quantities written back as strings with units (a valid scenario)."""
-    out = copy.deepcopy(case)
-    for key, kind in quantity_kinds(case.get("dimension")).items():
-        value = get(out, key)
-        if isinstance(value, float):
-            put(out, key, _with_unit(value, kind))
-    table = get(out, "material.hardening.table")
-    if table is not None:
-        put(out, "material.hardening.table", [[s, _with_unit(y, "stress")] for s, y in table])
-    return out
-
-
-#: Units of the derived values written to resolved.yaml.
-DERIVED_KINDS = {
-    "contact_modulus": "stress", "body_modulus": "stress", "hertz_half_width": "length",
-    "hertz_radius": "length", "hertz_approach": "length", "hertz_max_pressure": "stress",
-    "critical_interference": "length", "critical_half_width": "length", "contact_size_estimate": "length",
-    "zone_length": "length",
-    "reduced_radius": "length", "composite_rq": "length", "hertz_semi_axis_x": "length",
-    "hertz_semi_axis_y": "length", "slip": "dimensionless",
-}
-
-
-def dump_derived(case: dict, derived: dict) -> dict:
-    out = {}
-    for key, value in derived.items():
-        if key in PROFILE_KEYS:
-            continue  # tables of files named in the scenario
-        if key == "hardening_tail_slope":
-            out[key] = None if value is None else _with_unit(value, "stress")
-        elif key == "hardening_table":
-            out[key] = None if value is None else [[e, _with_unit(s, "stress")] for e, s in value]
-        elif key == "critical_force":
-            out[key] = _with_unit(value, "force_per_length" if case["dimension"] == "plane_strain" else "force")
-        else:
-            out[key] = _with_unit(value, DERIVED_KINDS[key])
-    return out
-
-
-def load_resolved(path: Path) -> tuple[str, dict, dict]:
-    """(name, case, derived) from a results/<name>/resolved.yaml."""
-    document = yaml.safe_load(Path(path).read_text())
-    name = document["name"]
-    case, derived = resolve(name, document["scenario"], "full")
-    return name, case, derived

@@ -121,7 +121,7 @@ def collect(case: dict, derived: dict, blocks: list[Path]) -> dict:
     """history (one row per increment, the fresh pin first, with the GIWM and the worn-pin
     asymptote beside it), pressure (fresh pin and every block end), profiles (the same
     states) and remesh (pressure change at each block start against the previous block end)."""
-    from . import giwm
+    from .models.giwm import model as giwm
 
     R, F, k_D = case["geometry"]["radius"], case["load"]["normal_force"], case["wear"]["specific_wear_rate"]
     histories, remesh = chained_rows(blocks, "sliding_distance_m", "contact_radius_mm")

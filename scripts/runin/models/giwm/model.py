@@ -110,7 +110,7 @@ def giwm_rolling_sliding(force: float, radius: float, counter_radius: float, E_s
     Steps of whole revolutions wear at most `step_fraction` of the current wear depth plus
     the elastic approach and span at most 1/400 of the run. Units: mm, N, MPa, s; k_D in mm^2/N.
     """
-    from .analytic import crossed_radii, hertz_elliptic
+    from ...analytic import crossed_radii, hertz_elliptic
 
     R_x, R_y = crossed_radii(radius, counter_radius, radius_y)
     hz = hertz_elliptic(force, R_x, R_y, E_star)

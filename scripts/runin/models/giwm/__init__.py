@@ -1,0 +1,6 @@
+"""Global incremental wear models (closed forms, no FreeFEM): a pin sliding on a flat
+(giwm_sliding) and a ball rolling with slip on a cylinder (giwm_rolling_sliding)."""
+from .defaults import defaults  # noqa: F401  (the face the registry calls)
+
+#: A member of a rolling-sliding sweep is drawn with its sweep (giwm_sweep), not alone.
+PLOTS = {"giwm_sliding": ["wear"], "giwm_rolling_sliding": ["wear"]}

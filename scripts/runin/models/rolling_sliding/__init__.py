@@ -1,0 +1,6 @@
+"""Rolling-sliding wear of an elastic ball or ellipsoid on a cylinder in 3D: FE blocks with
+Archard increments over each revolution's sliding distance, cross-checked by a
+boundary-element loop."""
+from .defaults import defaults  # noqa: F401  (the face the registry calls)
+
+PLOTS = {"rolling_sliding_wear": ["wear", "pressure_maps", "worn_profiles"]}

@@ -1,0 +1,54 @@
+"""summary.json metrics of a static contact scenario: the final cycle's pressure, width, stress and residual depth against Hertz, Green and Kogut-Etsion."""
+from __future__ import annotations
+
+
+import pandas as pd
+
+from ...histories import force_column, peak_rows, residual_rows, size_column
+from ...summary import relative
+
+
+def static_metrics(case: dict, derived: dict, history: pd.DataFrame) -> dict:
+    """Metrics of the last cycle at full load and after the final unloading."""
+    line = case["dimension"] == "plane_strain"
+    size_col, force_col = size_column(case["dimension"]), force_column(case["dimension"])
+    peak = peak_rows(history).iloc[-1]
+    final = history.iloc[-1]
+    loaded = history[history["loaded"]]
+    metrics = {
+        force_col: float(peak[force_col]), "interference_um": float(peak["interference_um"]),
+        "max_pressure_MPa": float(peak["max_pressure_MPa"]), "mean_pressure_MPa": float(peak["mean_pressure_MPa"]),
+        size_col: float(peak[size_col]), "max_von_mises_MPa": float(peak["max_von_mises_MPa"]),
+        "max_equivalent_plastic_strain": float(final["max_equivalent_plastic_strain"]),
+        "residual_depth_um": float(final["residual_depth_um"]), "pile_up_um": float(final["pile_up_um"]),
+        "max_penetration_ratio": float(loaded["penetration_um"].max() / loaded["interference_um"].max()),
+        "max_force_balance_error": float(loaded["force_balance_error"].max()),
+        "cycles": int(history["pass"].max()),
+    }
+    if not line:
+        metrics["contact_area_mm2"] = float(peak["contact_area_mm2"])
+    if "fitted_max_pressure_MPa" in peak:  # 3D: the Hertz fit of the nodal pressures
+        metrics["fitted_max_pressure_MPa"] = float(peak["fitted_max_pressure_MPa"])
+        metrics["fitted_contact_radius_mm"] = float(peak["fitted_contact_radius_mm"])
+    Y = case["material"].get("yield_stress")
+    if Y is not None:
+        metrics["yield_stress_MPa"] = Y
+        metrics["critical_interference_um"] = 1e3 * derived["critical_interference"]
+        metrics["interference_ratio"] = metrics["interference_um"] / metrics["critical_interference_um"]
+        metrics["von_mises_to_yield"] = metrics["max_von_mises_MPa"] / Y
+        metrics["critical_force"] = derived["critical_force"]
+        if "critical_half_width" in derived:
+            metrics["critical_half_width_mm"] = derived["critical_half_width"]
+            metrics["half_width_to_critical"] = metrics[size_col] / derived["critical_half_width"]
+    if "hertz_max_pressure" in derived:
+        metrics["hertz_max_pressure_MPa"] = derived["hertz_max_pressure"]
+        metrics["max_pressure_error"] = relative(metrics["max_pressure_MPa"], derived["hertz_max_pressure"])
+        hertz_size = derived["hertz_half_width" if line else "hertz_radius"]
+        metrics["hertz_" + size_col] = hertz_size
+        metrics["contact_size_error"] = relative(metrics[size_col], hertz_size)
+    residual = residual_rows(history)
+    metrics["residual_depth_per_cycle_um"] = [float(v) for v in residual["residual_depth_um"]]
+    if len(residual) >= 5:
+        r3, r5 = residual["residual_depth_um"].iloc[2], residual["residual_depth_um"].iloc[4]
+        metrics["residual_depth_change_cycle_3_to_5"] = float(relative(r5, r3)) if r3 else 0.0
+    return metrics
