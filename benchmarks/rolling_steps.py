@@ -20,7 +20,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "scripts"))
 
 from runin import histories, rolling  # noqa: E402
-from runin import scenario as scn  # noqa: E402
+from runin.resolve import resolve
 
 HALF_WIDTHS = 24
 
@@ -39,7 +39,7 @@ def scenario_case(name: str, load: dict, profile: str = "full", **blocks) -> tup
     raw["load"].update(load, passes=1)
     raw.update(blocks)
     raw["quick"] = {key: value for key, value in raw.get("quick", {}).items() if key.split(".")[0] not in blocks}
-    return scn.resolve(name, raw, profile)
+    return resolve(name, raw, profile)
 
 
 def smooth_case(ratio: float, half_widths: float, profile: str = "full", **blocks) -> tuple[dict, dict]:

@@ -21,6 +21,7 @@ sys.path.insert(0, str(ROOT / "scripts"))
 
 from runin import bem  # noqa: E402
 from runin import scenario as scn  # noqa: E402
+from runin.resolve import resolve
 
 NAME = "ch5_rough_artificial"
 POINTS_PER_PITCH = (6, 12, 24)
@@ -29,7 +30,7 @@ POINTS_PER_PITCH = (6, 12, 24)
 def study(points: int) -> dict:
     raw = scn.load_scenario_files(ROOT / "config" / "scenarios")[NAME]
     raw.setdefault("mesh", {})["elements_per_pitch"] = points
-    case, derived = scn.resolve(NAME, raw, "full")
+    case, derived = resolve(NAME, raw, "full")
     start = time.perf_counter()
     history, asperities, _ = bem.rough_run(case, derived)
     wall = time.perf_counter() - start

@@ -23,6 +23,7 @@ sys.path.insert(0, str(ROOT / "scripts"))
 from runin import histories  # noqa: E402
 from runin import scenario as scn  # noqa: E402
 from runin import static_contact  # noqa: E402
+from runin.resolve import resolve
 
 # label -> (scenario, overrides, elements per contact half width)
 CASES = {"elastic (ch3_hertz_line)": ("ch3_hertz_line", {}, (4, 8, 12, 24, 48)),
@@ -45,7 +46,7 @@ def main() -> None:
         for n in resolutions:
             scn.put(raw, "mesh.elements_per_contact", n)
             raw.get("mesh", {}).pop("study", None)
-            case, derived = scn.resolve(name, raw)
+            case, derived = resolve(name, raw)
             control, peak = static_contact.peak_load(case)
             with tempfile.TemporaryDirectory() as folder:
                 timing = static_contact.solve(case, derived, Path(folder), control, peak)
