@@ -16,6 +16,7 @@ include: "rules/rolling_sliding.smk"
 include: "rules/rough_sliding.smk"
 include: "rules/rolling.smk"
 include: "rules/checks.smk"
+include: "rules/docs.smk"
 
 
 rule all:
