@@ -3,9 +3,8 @@
 # Assumptions: a synthetic Gaussian surface of Ra 1 um (Jamari's specimens span 0.7-2 um,
 # section 2.3.4), correlation length 20 um, seed 1; a 0.3 mm track. The roughness is a strip
 # along the track, max(2 a, 60 um) to each side of the path, in the gap of a flat block
-# (runin.rolling); elements of 5 um (quick: 10 um). Not in the default run: at full
-# resolution the 5 N member meshes 110.7 k DOFs against the quick profile's 34 k, and the
-# sweep takes 39 min on 2 cores (README).
+# (runin.rolling); elements of 5 um (quick: 10 um). Not in the default run: its full
+# resolution costs several times the quick profile (docs/performance.md).
 model: rolling_contact
 dimension: 3d
 geometry:

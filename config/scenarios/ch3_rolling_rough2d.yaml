@@ -5,8 +5,7 @@
 # omega_c is the cylinder-on-flat value of Table 3.3 (Fig. 3.19 fits it), the approach is
 # measured from the summit plane; the track is one pitch, valley to valley over the middle
 # asperity (x = 0), whose profile, stress and plastic strain are the results; the element
-# size resolves the contact of one asperity (R' = 0.2285 mm). Not in the default run: the
-# quick profile takes minutes per interference, the full profile hours.
+# size resolves the contact of one asperity (R' = 0.2285 mm). Not in the default run.
 model: rolling_contact
 dimension: plane_strain
 geometry:

@@ -4,8 +4,7 @@
 # Assumptions: the block and hardening of ch3_repeated_static; the thesis' 15 mm track (52
 # to 156 contact half widths of the Hertz estimate, 45 to 215 of Table 3.3). A track of 30
 # half widths, which SPEC allows where the track middle rolls steadily, leaves the middle
-# 15 % and 29 % shallower at omega* = 6 and 3 (benchmarks/rolling_track_study.csv; README,
-# Method).
+# shallower at omega* = 3 and 6 (benchmarks/rolling_track_study.csv, docs/performance.md).
 model: rolling_contact
 dimension: plane_strain
 geometry:
@@ -24,15 +23,13 @@ load:
   passes: 3
 motion:
   rolling_distance: 15 mm
-# Full resolution: 4 elements per contact half width b and rolling steps of 0.0625 b. The
-# step, not the mesh, sets the residual depth (benchmarks/rolling_step_study.csv, omega* = 9):
-# at 0.0625 b on b/4, halving the step changes it by 0.9-1.4 %, and b/4 is within 1 % of b/6;
-# the profile default step of 0.25 b leaves it 10-12 % shallow. Quick: b/6, steps of 0.5 b.
-# Below the fine zone (1.9 b deep) the elements grow by 0.2 of their distance instead of the
-# plastic default 0.1: on 12 half widths (b/4, steps of 0.0625 b) it moves the residual depth
-# by 0.04 % at omega* = 3 and 0.9 % at omega* = 9, and cuts the DOFs by 40 % (21.2 k -> 12.8
-# k, 18.9 k -> 12.1 k); on the 15 mm track 28 % fewer triangles. A relative residual of 1e-6
-# instead of 1e-9 moves it by 2e-8 relative and saves about one Newton iteration in eight.
+# Full resolution: 4 elements per contact half width b and rolling steps of 0.0625 b: the
+# step, not the mesh, sets the residual depth, and the profile default step of 0.25 b leaves
+# it shallow (benchmarks/rolling_step_study.csv, omega* = 9; docs/performance.md). Quick: b/6,
+# steps of 0.5 b. Below the fine zone the elements grow by 0.2 of their distance instead of
+# the plastic default 0.1, and the relative residual is 1e-6 instead of 1e-9: both cut the
+# cost and move the residual depth within the step study's tolerance (the rows graded by 0.2
+# in benchmarks/rolling_step_study.csv).
 mesh:
   elements_per_contact: 4
   grading: 0.2

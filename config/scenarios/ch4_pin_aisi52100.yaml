@@ -2,7 +2,7 @@
 # 0.005 m/s, k_D = 2.7e-7 mm^3/(N m).
 # Assumptions: steel E = 210 GPa, nu = 0.3 (not given); 120 m of sliding (at least 100 m).
 # Runs in the sliding wear loop (rules/sliding_wear.smk).
-# k_D = 2.7e-7 mm^3/(N m) as printed (section 4.2.3): 5.5 um of wear over 120 m.
+# k_D = 2.7e-7 mm^3/(N m) as printed (section 4.2.3).
 model: sliding_wear
 dimension: axisymmetric
 geometry:

@@ -2,12 +2,11 @@
 # track radius 3 mm, 1 mm thick), pin wear only; axisymmetric pin on flat, the disc folded
 # into the contact modulus.
 # Assumptions: R_P = 0.794 mm (Fig. 4.10 prints 0.746 mm); a sliding distance of 1000 m,
-# which wears the pin about 1 um deep, ten times its elastic approach (0.1 um).
+# which wears the pin several times its elastic approach deep (worn-pin asymptote, eq. 2.10).
 # Runs in the sliding wear loop (rules/sliding_wear.smk), which is frictionless: an
 # axisymmetric pin carries no traction in one sliding direction. The friction coefficient
 # acts in the 3D solves of the fresh pin beside it (rule friction_effect, runin.friction).
-# k_D = 13.5e-9 mm^3/(N m) as printed (section 4.2.2; mm^3 per N and metre of sliding):
-# 1.04 um of wear over 1000 m, ten times the elastic approach.
+# k_D = 13.5e-9 mm^3/(N m) as printed (section 4.2.2; mm^3 per N and metre of sliding).
 model: sliding_wear
 dimension: axisymmetric
 geometry:

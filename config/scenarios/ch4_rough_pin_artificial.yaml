@@ -8,7 +8,7 @@
 # 25 um (2.07 um and 42.3 um for 50 um: the two rows of Table 4.1 share the height).
 # 20 m of sliding (not given: the centre cap wears down to its neighbours' level and they
 # enter the contact). Frictionless loop (like materials: mu p leaves the pressure as it is).
-# k_D = 13.5e-9 mm^3/(N m), Hegadekatte's as printed: the centre cap wears 0.72 um in 20 m.
+# k_D = 13.5e-9 mm^3/(N m), Hegadekatte's as printed.
 model: sliding_wear
 dimension: 3d
 geometry:

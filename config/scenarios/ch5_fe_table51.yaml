@@ -4,7 +4,7 @@
 # Model: scripts/runin/rolling_sliding.py. The contact is frictionless: friction (0.6) is
 # kept as the thesis gives it, but with like materials it does not change the pressure
 # (Dundurs' beta = 0) and Archard's law does not use it.
-# k_D = 1e-5 mm^3/(N m) as printed (Table 5.1): 0.90 um of wear in 1000 revolutions.
+# k_D = 1e-5 mm^3/(N m) as printed (Table 5.1).
 model: rolling_sliding_wear
 dimension: 3d
 geometry:

@@ -3,8 +3,8 @@
 # 3.78 GPa (ch5_fe_table51, both elastic) to 6.00 GPa. Model: scripts/runin/rolling_sliding.py;
 # frictionless (friction 0.6 kept as the thesis gives it: against a rigid counterface
 # Dundurs' beta is 0.26, so mu p would shift the pressure a little, which this model leaves
-# out; on the fresh pin of ch4_pin_hegadekatte, beta = 0.34 and mu = 0.45 raise the largest
-# pressure by 0.8 %, measured. Archard's law does not use mu).
+# out; the friction solves of ch4_pin_hegadekatte, beta = 0.34, show the size of such a
+# shift. Archard's law does not use mu).
 # k_D = 1e-5 mm^3/(N m) as printed (Table 5.1).
 model: rolling_sliding_wear
 dimension: 3d

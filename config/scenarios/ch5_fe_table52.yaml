@@ -6,7 +6,7 @@
 # them; frictionless (like materials: Dundurs' beta = 0, friction leaves the pressure as it
 # is). The boundary-element reference is the Tamaas loop of this workflow (the published
 # BEM curve is not available as numbers). Model: scripts/runin/rolling_sliding.py.
-# k_D = 2e-6 mm^3/(N m) as printed (Table 5.2): 28 nm of wear in 10 000 revolutions.
+# k_D = 2e-6 mm^3/(N m) as printed (Table 5.2).
 model: rolling_sliding_wear
 dimension: 3d
 geometry:

@@ -8,7 +8,7 @@
 # 5.1 point); the lateral growth of the worn track a_y^2 = a_y0^2 + 2 R h_w (not in the
 # thesis); eq. 5.2 read literally with the time of one true revolution at 800 mm/s
 # (2 pi R / V1 = 31.416 ms) per "rotation", so that both readings agree at the Table 5.1 point.
-# k_D = 1e-5 mm^3/(N m) as printed (Table 5.1): 1.49 um in 2000 revolutions.
+# k_D = 1e-5 mm^3/(N m) as printed (Table 5.1).
 model: giwm_rolling_sliding
 geometry:
   kind: ball_on_cylinder

@@ -2,7 +2,7 @@
 # after Akbarzadeh & Khonsari, on the experiments of Wang et al.; rollers R = 43 mm and 17 mm,
 # 40 N, 0.7 m/s and 1.3 m/s. Model and equations: scripts/runin/lubrication.py.
 #
-# Values the thesis leaves out (README, assumptions table; their effect on the initial
+# Values the thesis leaves out (docs/assumptions.md; their effect on the initial
 # asperity share is written to results/<name>/sensitivity.csv):
 # - geometry.length: 2.7 mm, the contact length at which 40 N gives the printed Hertz
 #   pressure 0.22 GPa (p0 = sqrt(w E*/(pi R)), E* = 126.4 GPa, R = 12.18 mm).

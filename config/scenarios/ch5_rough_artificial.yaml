@@ -7,7 +7,7 @@
 # (any height above the asperities' approach plus wear gives the same contact: the run
 # stops if the contact reaches the base), 2500 revolutions (the thesis finds stabilisation
 # after about 1600). Both bodies elastic through the contact modulus, frictionless.
-# k_D = 1e-5 mm^3/(N m), Table 5.1's as printed: 7.75 um on the centre row in 2500 revolutions.
+# k_D = 1e-5 mm^3/(N m), Table 5.1's as printed.
 model: rolling_sliding_wear
 dimension: 3d
 geometry:
