@@ -10,7 +10,7 @@ The whole block (no symmetry), a gridded fine zone over the track and 1.5 Hertz 
 beyond it, a fine layer 0.3 a deep graded at 0.3; the track and step as given.
 
 Usage: .venv/bin/python benchmarks/rolling_3d_steps.py FORCE_N ELEMENT_UM TRACK_UM STEPS [OUT]
-(e.g. 5 5 100 10: 40 k DOFs, about 24 s per rolling step on this machine).
+(e.g. 5 5 100 10).
 """
 import math
 import sys

@@ -11,7 +11,7 @@ and of the model checks; FreeFEM time likewise. Writes benchmarks/workflow_runs.
 per scenario, benchmarks/scenario_timings_<profile>.csv.
 
 Usage: .venv/bin/python benchmarks/workflow_runs.py [quick] [full] [--keep DIR]
-(--keep: the results of each profile stay in DIR/<profile>, for the figures of the README.)
+(--keep: the results of each profile stay in DIR/<profile>, for the figures of docs/figures/.)
 """
 import json
 import subprocess
