@@ -13,7 +13,9 @@ rule docs:
     docs/figures/ that changed since their stamp (docs/data/stamps.json), and rewrites the
     pages. It presumes the run has finished: the snapshot is the run's table, not a new run
     (Snakemake would bring an out-of-date table up to date first, as for any target).
-    Rerun it after a benchmark with `--forcerun docs`. tests/test_docs.py checks the result."""
+    A changed benchmark CSV reruns it; with no run at hand, `.venv/bin/python
+    scripts/docs_pages.py --stamp` stamps and rewrites from the committed snapshot alone.
+    tests/test_docs.py checks the result."""
     input:
         validation=f"{RESULTS}/validation.csv",
         generator="scripts/docs_pages.py",

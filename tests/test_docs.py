@@ -12,6 +12,8 @@ import docs_pages
 from conftest import ROOT
 
 PAGES = ("docs/validation.md", "docs/performance.md")
+REGENERATE = "run .venv/bin/python scripts/docs_pages.py (or snakemake --cores 2 docs after a run)"
+RESTAMP = "run .venv/bin/python scripts/docs_pages.py --stamp"
 
 
 @pytest.fixture(scope="module")
@@ -25,13 +27,12 @@ def block(text: str) -> str:
 
 @pytest.mark.parametrize("page", PAGES)
 def test_generated_pages_are_committed(rendered, page):
-    assert (ROOT / page).read_text() == rendered[page], \
-        f"{page} differs from what its data gives: run `snakemake --cores 2 docs` (or python scripts/docs_pages.py)"
+    assert (ROOT / page).read_text() == rendered[page], f"{page} differs from what its data gives: {REGENERATE}"
 
 
 def test_readme_scenario_table_is_generated(rendered):
     assert block((ROOT / "README.md").read_text()) == block(rendered["README.md"]), \
-        "the README's scenario table differs from what the data gives: run python scripts/docs_pages.py"
+        f"the README's scenario table differs from what the data gives: {REGENERATE}"
 
 
 def test_readme_is_a_manual():
@@ -42,9 +43,9 @@ def test_stamps_are_current():
     """Every measurement file has a stamp, and the stamp is of the file as committed."""
     stamps = docs_pages.load_stamps(ROOT)
     files = docs_pages.measured_files(ROOT)
-    assert sorted(stamps) == files, "stamps and measurement files differ: run `snakemake --cores 2 docs --forcerun docs`"
+    assert sorted(stamps) == files, f"stamps and measurement files differ: {RESTAMP}"
     stale = [name for name in files if stamps[name]["sha256"] != docs_pages.sha256(ROOT / name)]
-    assert not stale, f"changed since their stamp: {stale}; run `snakemake --cores 2 docs --forcerun docs`"
+    assert not stale, f"changed since their stamp: {stale}; {RESTAMP}"
     meta = json.loads((ROOT / docs_pages.META).read_text())
     assert meta["sha256"] == docs_pages.sha256(ROOT / docs_pages.SNAPSHOT)
     assert {"commit", "date", "profile", "run"} <= set(meta)
