@@ -17,6 +17,7 @@ include: "rules/rolling_sliding.smk"
 include: "rules/rough_sliding.smk"
 include: "rules/rolling.smk"
 include: "rules/validation.smk"
+include: "rules/docs.smk"
 
 
 rule all:
