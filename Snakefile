@@ -7,15 +7,19 @@ min_version("9.0")
 configfile: "config/config.yaml"
 
 
+# The plumbing, the resolve step and the chains the wear loops share; then each model
+# package's rules file (rules/<package>.smk, as the model registry lists them); then the
+# validation table across scenarios and the generated documentation.
 include: "rules/common.smk"
 include: "rules/resolve.smk"
-include: "rules/static_contact.smk"
-include: "rules/giwm.smk"
-include: "rules/lubricated.smk"
-include: "rules/sliding_wear.smk"
-include: "rules/rolling_sliding.smk"
-include: "rules/rough_sliding.smk"
-include: "rules/rolling.smk"
+include: "rules/wear_loops.smk"
+
+
+for rules_file in models.rules_files():
+
+    include: rules_file
+
+
 include: "rules/validation.smk"
 include: "rules/docs.smk"
 

@@ -100,18 +100,77 @@ def resolve_code(wc):
     return code_of("runin.resolve", f"runin.models.{models.PACKAGES[family(wc.name)]}")
 
 
-#: family -> function(name) -> the scenario's final outputs besides summary.json; each
-#: rules file registers its family's.
-TARGETS = {}
-#: Final outputs of whole sweeps (a figure of all members); each rules file adds its own.
-SWEEP_TARGETS = []
-
-
 def final_outputs():
+    """summary.json and the plots of every run scenario (those its model package lists:
+    runin.models.figures), each sweep's figure, and the validation table. The members of a
+    rolling-sliding GIWM sweep are drawn in their sweep's figure only."""
     outputs = []
     for name in RUN:
         outputs.append(f"{RESULTS}/{name}/summary.json")
-        outputs += TARGETS[family(name)](name)
-    outputs += SWEEP_TARGETS
+        if not (family(name) == "giwm_rolling_sliding" and is_sweep_member(name)):
+            outputs += [f"{RESULTS}/{name}/{plot}.png" for plot in models.figures(case(name))]
+    outputs += [f"{RESULTS}/{name}/sweep_validation.png" for name in sweeps_of("static_contact")]
+    outputs += [f"{RESULTS}/{name}/giwm_sweep.png" for name in sweeps_of("giwm_rolling_sliding")]
     outputs.append(f"{RESULTS}/validation.html")
     return outputs
+
+
+# --------------------------------------------------------------------------- static contact
+
+
+def controls(name):
+    return case(name)["solver"]["controls"]
+
+
+def solve_dirs(name):
+    """The static solves a scenario collects: its own control's, and the other control's."""
+    dirs = [f"{RESULTS}/{name}/work/primary"]
+    if len(controls(name)) > 1:
+        dirs.append(f"{RESULTS}/{name}/work/secondary")
+    return dirs
+
+
+def study_levels(name):
+    """The levels of the scenario's mesh study (runin.static_contact.study_sizes)."""
+    from runin.static_contact import study_sizes
+
+    return list(range(len(study_sizes(*RESOLVED[name]))))
+
+
+# --------------------------------------------------------------------------- wear loops
+
+
+def wear_blocks(name):
+    return [f"{k:02d}" for k in range(1, case(name)["solver"]["wear_blocks"] + 1)]
+
+
+def wear_block_dir(name, block):
+    return f"{RESULTS}/{name}/work/wear/block_{block}"
+
+
+def previous_block(wc):
+    """The state and worn surface of the block before (none for block 01): a killed run
+    resumes from its last completed block."""
+    k = int(wc.block)
+    return [] if k == 1 else [f"{wear_block_dir(wc.name, f'{k - 1:02d}')}/{f}" for f in ("state.json", "worn.csv")]
+
+
+def block_module(name):
+    """The module that runs a wear block of the scenario's family (its package's BLOCK_MODULE)."""
+    return models.package(family(name)).BLOCK_MODULE
+
+
+def has_friction(name):
+    return bool(case(name).get("friction"))
+
+
+# --------------------------------------------------------------------------- GIWM sweeps
+
+
+def giwm_sweep_reference(name):
+    """Load, slip and speed of the sweep's own scenario (its values outside the sweep): the
+    point each one-parameter family of the sweep figure passes through."""
+    raw = {key: value for key, value in SCENARIOS[name].items() if key != "sweep"}
+    base, derived = resolve(name, raw, PROFILE)
+    return {"normal_force_N": base["load"]["normal_force"], "slip": derived["slip"],
+            "velocity_1_mm_per_s": base["motion"]["velocity_1"]}

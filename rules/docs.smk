@@ -33,11 +33,9 @@ rule docs:
         mem_mb=500,
         runtime=5,
     run:
-        import docs_pages
+        from docs_pages import refresh
 
-        docs_pages.snapshot(Path(input.validation), params.profile, params.run, ROOT)
-        docs_pages.refresh_stamps(ROOT)
-        docs_pages.write(ROOT)
+        refresh(Path(input.validation), params.profile, params.run, ROOT)
 
 
 # It writes into the working copy: never submitted to a cluster.

@@ -1,13 +1,11 @@
 # Rolling contact (a cylinder in plane strain or a ball in 3D): resolve -> roll every pass
 # (one FreeFEM run) -> collect -> plot.
 
-TARGETS["rolling_contact"] = lambda name: [f"{RESULTS}/{name}/{p}.png" for p in plots_of("rolling_contact")]
-
 
 rule solve_rolling:
     input:
         resolved=f"{RESULTS}/{{name}}/resolved.yaml",
-        code=code("scripts/solve_rolling.py"),
+        code=code("scripts/runin/models/rolling/jobs/solve.py"),
     output:
         run=directory(f"{RESULTS}/{{name}}/work/rolling"),
         timing=f"{RESULTS}/{{name}}/work/timing_rolling.json",
@@ -20,7 +18,7 @@ rule solve_rolling:
         mem_mb=4000,
         runtime=240,
     script:
-        "../scripts/solve_rolling.py"
+        "../scripts/runin/models/rolling/jobs/solve.py"
 
 
 rule collect_rolling:
@@ -28,7 +26,7 @@ rule collect_rolling:
         resolved=f"{RESULTS}/{{name}}/resolved.yaml",
         run=f"{RESULTS}/{{name}}/work/rolling",
         timing=f"{RESULTS}/{{name}}/work/timing_rolling.json",
-        code=code("scripts/collect_rolling.py"),
+        code=code("scripts/runin/models/rolling/jobs/collect.py"),
     output:
         history=f"{RESULTS}/{{name}}/history.csv",
         profiles=f"{RESULTS}/{{name}}/profiles.csv",
@@ -41,16 +39,17 @@ rule collect_rolling:
         mem_mb=1000,
         runtime=10,
     script:
-        "../scripts/collect_rolling.py"
+        "../scripts/runin/models/rolling/jobs/collect.py"
 
 
 rule plot_rolling:
     input:
         profiles=f"{RESULTS}/{{name}}/profiles.csv",
         summary=f"{RESULTS}/{{name}}/summary.json",
-        code=code("scripts/plot_rolling.py"),
+        code=code("scripts/runin/models/rolling/jobs/plot.py"),
+        captions=["scripts/runin/models/rolling/captions/rolling.rst"],
     output:
-        plot=report(f"{RESULTS}/{{name}}/rolling.png", caption="../report/rolling.rst", category="Rolling",
+        plot=report(f"{RESULTS}/{{name}}/rolling.png", caption="../scripts/runin/models/rolling/captions/rolling.rst", category="Rolling",
                     subcategory="{name}"),
     wildcard_constraints:
         name=names_of("rolling_contact"),
@@ -59,4 +58,4 @@ rule plot_rolling:
         mem_mb=500,
         runtime=5,
     script:
-        "../scripts/plot_rolling.py"
+        "../scripts/runin/models/rolling/jobs/plot.py"

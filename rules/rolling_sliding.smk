@@ -1,14 +1,8 @@
-# Rolling-sliding wear in 3D FE: resolve -> block 1 -> block 2 -> ... -> collect -> plots,
-# with the same contact and wear law on Tamaas' boundary elements beside it (bem_crosscheck,
-# independent of the FE blocks, so it runs alongside them). Each block meshes the worn body,
-# writes its surface compliance in FreeFEM and runs its wear increments; its inputs are the
-# previous block's outputs (rules/sliding_wear.smk), so a killed run resumes from the last
-# completed block.
-
-TARGETS["rolling_sliding_wear"] = lambda name: [f"{RESULTS}/{name}/{p}.png" for p in plots_of("rolling_sliding_wear")]
-TARGETS["rough_rolling_sliding_wear"] = lambda name: [
-    f"{RESULTS}/{name}/{p}.png" for p in plots_of("rough_rolling_sliding_wear")
-]
+# Rolling-sliding wear of a smooth ball in 3D FE (runin.models.rolling_sliding): resolve ->
+# block 1 -> block 2 -> ... -> collect -> plots, with the same contact and wear law on
+# Tamaas' boundary elements beside the blocks (the chain and the cross-check of
+# rules/wear_loops.smk). Each block meshes the worn body, writes its surface compliance in
+# FreeFEM and runs its wear increments.
 
 
 use rule wear_block as rolling_sliding_block with:
@@ -19,22 +13,9 @@ use rule wear_block as rolling_sliding_block with:
         runtime=30,
 
 
-rule bem_crosscheck:
-    input:
-        resolved=f"{RESULTS}/{{name}}/resolved.yaml",
-        code=code("scripts/bem_crosscheck.py"),
-    output:
-        history=f"{RESULTS}/{{name}}/bem.csv",
-        pressure=f"{RESULTS}/{{name}}/bem_pressure.csv",
-        timing=f"{RESULTS}/{{name}}/work/timing_bem.json",
+use rule bem_crosscheck as rolling_sliding_bem with:
     wildcard_constraints:
         name=names_of("rolling_sliding_wear"),
-    threads: 1
-    resources:
-        mem_mb=2000,
-        runtime=30,
-    script:
-        "../scripts/bem_crosscheck.py"
 
 
 rule collect_rolling_sliding:
@@ -43,7 +24,7 @@ rule collect_rolling_sliding:
         blocks=lambda wc: [f"{wear_block_dir(wc.name, b)}/state.json" for b in wear_blocks(wc.name)],
         bem=f"{RESULTS}/{{name}}/bem.csv",
         bem_timing=f"{RESULTS}/{{name}}/work/timing_bem.json",
-        code=code("scripts/collect_rolling_sliding.py"),
+        code=code("scripts/runin/models/rolling_sliding/jobs/collect.py"),
     output:
         history=f"{RESULTS}/{{name}}/history.csv",
         pressure=f"{RESULTS}/{{name}}/pressure.csv",
@@ -57,7 +38,7 @@ rule collect_rolling_sliding:
         mem_mb=1000,
         runtime=10,
     script:
-        "../scripts/collect_rolling_sliding.py"
+        "../scripts/runin/models/rolling_sliding/jobs/collect.py"
 
 
 rule plot_rolling_sliding:
@@ -66,13 +47,14 @@ rule plot_rolling_sliding:
         pressure=f"{RESULTS}/{{name}}/pressure.csv",
         profiles=f"{RESULTS}/{{name}}/profiles.csv",
         summary=f"{RESULTS}/{{name}}/summary.json",
-        code=code("scripts/plot_rolling_sliding.py"),
+        code=code("scripts/runin/models/rolling_sliding/jobs/plot.py"),
+        captions=["scripts/runin/models/rolling_sliding/captions/fe_rolling_sliding.rst", "scripts/runin/models/rolling_sliding/captions/pressure_maps.rst", "scripts/runin/models/rolling_sliding/captions/worn_profiles.rst"],
     output:
-        wear=report(f"{RESULTS}/{{name}}/wear.png", caption="../report/fe_rolling_sliding.rst",
+        wear=report(f"{RESULTS}/{{name}}/wear.png", caption="../scripts/runin/models/rolling_sliding/captions/fe_rolling_sliding.rst",
                     category="Rolling-sliding wear", subcategory="{name}"),
-        maps=report(f"{RESULTS}/{{name}}/pressure_maps.png", caption="../report/pressure_maps.rst",
+        maps=report(f"{RESULTS}/{{name}}/pressure_maps.png", caption="../scripts/runin/models/rolling_sliding/captions/pressure_maps.rst",
                     category="Rolling-sliding wear", subcategory="{name}"),
-        profiles=report(f"{RESULTS}/{{name}}/worn_profiles.png", caption="../report/worn_profiles.rst",
+        profiles=report(f"{RESULTS}/{{name}}/worn_profiles.png", caption="../scripts/runin/models/rolling_sliding/captions/worn_profiles.rst",
                         category="Rolling-sliding wear", subcategory="{name}"),
     wildcard_constraints:
         name=names_of("rolling_sliding_wear"),
@@ -81,88 +63,4 @@ rule plot_rolling_sliding:
         mem_mb=500,
         runtime=5,
     script:
-        "../scripts/plot_rolling_sliding.py"
-
-
-# A rough ball (artificial asperities): the same chain of blocks, with asperity rows per
-# block; block 1 writes the flat block's compliance, which every later block reads
-# (runin.rough_rolling_sliding), and Tamaas runs the same asperity loop beside it.
-use rule wear_block as rough_rolling_sliding_block with:
-    output:
-        state=f"{RESULTS}/{{name}}/work/wear/block_{{block}}/state.json",
-        worn=f"{RESULTS}/{{name}}/work/wear/block_{{block}}/worn.csv",
-        rows=f"{RESULTS}/{{name}}/work/wear/block_{{block}}/rows.csv",
-        asperities=f"{RESULTS}/{{name}}/work/wear/block_{{block}}/asperities.csv",
-        pressure_start=f"{RESULTS}/{{name}}/work/wear/block_{{block}}/pressure_start.csv",
-        pressure_end=f"{RESULTS}/{{name}}/work/wear/block_{{block}}/pressure_end.csv",
-        fields=directory(f"{RESULTS}/{{name}}/work/wear/block_{{block}}/fe"),
-        timing=f"{RESULTS}/{{name}}/work/wear/block_{{block}}/timing.json",
-    wildcard_constraints:
-        name=names_of("rough_rolling_sliding_wear"),
-    resources:
-        mem_mb=4000,
-        runtime=30,
-
-
-use rule bem_crosscheck as rough_bem_crosscheck with:
-    output:
-        history=f"{RESULTS}/{{name}}/bem.csv",
-        asperities=f"{RESULTS}/{{name}}/bem_asperities.csv",
-        pressure=f"{RESULTS}/{{name}}/bem_pressure.csv",
-        timing=f"{RESULTS}/{{name}}/work/timing_bem.json",
-    wildcard_constraints:
-        name=names_of("rough_rolling_sliding_wear"),
-
-
-rule collect_rough_rolling_sliding:
-    input:
-        resolved=f"{RESULTS}/{{name}}/resolved.yaml",
-        blocks=lambda wc: [f"{wear_block_dir(wc.name, b)}/state.json" for b in wear_blocks(wc.name)],
-        bem=f"{RESULTS}/{{name}}/bem.csv",
-        bem_asperities=f"{RESULTS}/{{name}}/bem_asperities.csv",
-        bem_timing=f"{RESULTS}/{{name}}/work/timing_bem.json",
-        code=code("scripts/collect_rough_wear.py"),
-    output:
-        history=f"{RESULTS}/{{name}}/history.csv",
-        asperities=f"{RESULTS}/{{name}}/asperities.csv",
-        pressure=f"{RESULTS}/{{name}}/pressure.csv",
-        profiles=f"{RESULTS}/{{name}}/profiles.csv",
-        summary=f"{RESULTS}/{{name}}/summary.json",
-        fields=directory(f"{RESULTS}/{{name}}/fields"),
-    wildcard_constraints:
-        name=names_of("rough_rolling_sliding_wear"),
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=10,
-    script:
-        "../scripts/collect_rough_wear.py"
-
-
-rule plot_rough_rolling_sliding:
-    input:
-        history=f"{RESULTS}/{{name}}/history.csv",
-        asperities=f"{RESULTS}/{{name}}/asperities.csv",
-        bem_asperities=f"{RESULTS}/{{name}}/bem_asperities.csv",
-        pressure=f"{RESULTS}/{{name}}/pressure.csv",
-        profiles=f"{RESULTS}/{{name}}/profiles.csv",
-        summary=f"{RESULTS}/{{name}}/summary.json",
-        resolved=f"{RESULTS}/{{name}}/resolved.yaml",
-        code=code("scripts/plot_rough_rolling_sliding.py"),
-    output:
-        wear=report(f"{RESULTS}/{{name}}/wear.png", caption="../report/rough_rolling_sliding.rst",
-                    category="Rolling-sliding wear", subcategory="{name}"),
-        asperities=report(f"{RESULTS}/{{name}}/asperities.png", caption="../report/asperities.rst",
-                          category="Rolling-sliding wear", subcategory="{name}"),
-        maps=report(f"{RESULTS}/{{name}}/pressure_maps.png", caption="../report/rough_pressure_maps.rst",
-                    category="Rolling-sliding wear", subcategory="{name}"),
-        profiles=report(f"{RESULTS}/{{name}}/worn_profiles.png", caption="../report/worn_asperities.rst",
-                        category="Rolling-sliding wear", subcategory="{name}"),
-    wildcard_constraints:
-        name=names_of("rough_rolling_sliding_wear"),
-    threads: 1
-    resources:
-        mem_mb=500,
-        runtime=5,
-    script:
-        "../scripts/plot_rough_rolling_sliding.py"
+        "../scripts/runin/models/rolling_sliding/jobs/plot.py"

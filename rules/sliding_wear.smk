@@ -1,69 +1,16 @@
-# Sliding wear of a pin: resolve -> block 1 -> block 2 -> ... -> collect -> plots. Each block
-# meshes the worn pin, solves its contact in FreeFEM with the surface compliance, and runs
-# its Archard increments; its inputs are the previous block's outputs, so a killed run
-# resumes from the last completed block.
+# Sliding wear of a smooth pin (runin.models.sliding_wear): resolve -> block 1 -> block 2 ->
+# ... -> collect -> plots (the chain of rules/wear_loops.smk). Each block meshes the worn pin,
+# solves its contact in FreeFEM with the surface compliance and runs its Archard increments.
 
-wildcard_constraints:
-    block=r"\d\d",
-
-
-def sliding_wear_targets(name):
-    """The pin's plots, and the friction traction's effect where the scenario has friction."""
-    outputs = [f"{RESULTS}/{name}/{plot}.png" for plot in plots_of("sliding_wear")]
-    if has_friction(name):
-        outputs.append(f"{RESULTS}/{name}/friction.png")
-    return outputs
-
-
-TARGETS["sliding_wear"] = sliding_wear_targets
-
-
-def wear_blocks(name):
-    return [f"{k:02d}" for k in range(1, case(name)["solver"]["wear_blocks"] + 1)]
-
-
-def wear_block_dir(name, block):
-    return f"{RESULTS}/{name}/work/wear/block_{block}"
-
-
-def previous_block(wc):
-    k = int(wc.block)
-    return [] if k == 1 else [f"{wear_block_dir(wc.name, f'{k - 1:02d}')}/{f}" for f in ("state.json", "worn.csv")]
-
-
-rule wear_block:
-    input:
-        resolved=f"{RESULTS}/{{name}}/resolved.yaml",
-        previous=previous_block,
-        code=code("scripts/wear_block.py"),
-    output:
-        state=f"{RESULTS}/{{name}}/work/wear/block_{{block}}/state.json",
-        worn=f"{RESULTS}/{{name}}/work/wear/block_{{block}}/worn.csv",
-        rows=f"{RESULTS}/{{name}}/work/wear/block_{{block}}/rows.csv",
-        pressure_start=f"{RESULTS}/{{name}}/work/wear/block_{{block}}/pressure_start.csv",
-        pressure_end=f"{RESULTS}/{{name}}/work/wear/block_{{block}}/pressure_end.csv",
-        fields=directory(f"{RESULTS}/{{name}}/work/wear/block_{{block}}/fe"),
-        timing=f"{RESULTS}/{{name}}/work/wear/block_{{block}}/timing.json",
-    log:
-        f"{RESULTS}/{{name}}/logs/wear_block_{{block}}.freefem.log",
+use rule wear_block as sliding_wear_block with:
     wildcard_constraints:
         name=names_of("sliding_wear"),
-    threads: 1
-    resources:
-        mem_mb=2000,
-        runtime=30,
-    script:
-        "../scripts/wear_block.py"
-
-
-def has_friction(name):
-    return bool(case(name).get("friction"))
 
 
 rule friction_effect:
     input:
         resolved=f"{RESULTS}/{{name}}/resolved.yaml",
-        code=code("scripts/friction_effect.py"),
+        code=code("scripts/runin/models/sliding_wear/jobs/friction_effect.py"),
     output:
         table=f"{RESULTS}/{{name}}/friction.csv",
         lines=f"{RESULTS}/{{name}}/friction_lines.csv",
@@ -78,7 +25,7 @@ rule friction_effect:
         mem_mb=4000,
         runtime=30,
     script:
-        "../scripts/friction_effect.py"
+        "../scripts/runin/models/sliding_wear/jobs/friction_effect.py"
 
 
 rule collect_wear:
@@ -86,7 +33,7 @@ rule collect_wear:
         resolved=f"{RESULTS}/{{name}}/resolved.yaml",
         blocks=lambda wc: [f"{wear_block_dir(wc.name, b)}/state.json" for b in wear_blocks(wc.name)],
         friction=lambda wc: [f"{RESULTS}/{wc.name}/friction.json"] if has_friction(wc.name) else [],
-        code=code("scripts/collect_wear.py"),
+        code=code("scripts/runin/models/sliding_wear/jobs/collect.py"),
     output:
         history=f"{RESULTS}/{{name}}/history.csv",
         pressure=f"{RESULTS}/{{name}}/pressure.csv",
@@ -99,7 +46,7 @@ rule collect_wear:
         mem_mb=1000,
         runtime=10,
     script:
-        "../scripts/collect_wear.py"
+        "../scripts/runin/models/sliding_wear/jobs/collect.py"
 
 
 rule plot_wear:
@@ -108,11 +55,12 @@ rule plot_wear:
         history=f"{RESULTS}/{{name}}/history.csv",
         pressure=f"{RESULTS}/{{name}}/pressure.csv",
         summary=f"{RESULTS}/{{name}}/summary.json",
-        code=code("scripts/plot_wear.py"),
+        code=code("scripts/runin/models/sliding_wear/jobs/plot.py"),
+        captions=["scripts/runin/models/sliding_wear/captions/fe_wear.rst", "scripts/runin/models/sliding_wear/captions/wear_pressure.rst"],
     output:
-        wear=report(f"{RESULTS}/{{name}}/wear.png", caption="../report/fe_wear.rst", category="Sliding wear",
+        wear=report(f"{RESULTS}/{{name}}/wear.png", caption="../scripts/runin/models/sliding_wear/captions/fe_wear.rst", category="Sliding wear",
                     subcategory="{name}"),
-        pressure=report(f"{RESULTS}/{{name}}/pressure_distributions.png", caption="../report/wear_pressure.rst",
+        pressure=report(f"{RESULTS}/{{name}}/pressure_distributions.png", caption="../scripts/runin/models/sliding_wear/captions/wear_pressure.rst",
                         category="Sliding wear", subcategory="{name}"),
     wildcard_constraints:
         name=names_of("sliding_wear"),
@@ -121,16 +69,17 @@ rule plot_wear:
         mem_mb=500,
         runtime=5,
     script:
-        "../scripts/plot_wear.py"
+        "../scripts/runin/models/sliding_wear/jobs/plot.py"
 
 
 rule plot_friction:
     input:
         lines=f"{RESULTS}/{{name}}/friction_lines.csv",
         table=f"{RESULTS}/{{name}}/friction.csv",
-        code=code("scripts/plot_friction.py"),
+        code=code("scripts/runin/models/sliding_wear/jobs/plot_friction.py"),
+        captions=["scripts/runin/models/sliding_wear/captions/friction.rst"],
     output:
-        report(f"{RESULTS}/{{name}}/friction.png", caption="../report/friction.rst", category="Sliding wear",
+        report(f"{RESULTS}/{{name}}/friction.png", caption="../scripts/runin/models/sliding_wear/captions/friction.rst", category="Sliding wear",
                subcategory="{name}"),
     wildcard_constraints:
         name=names_of("sliding_wear"),
@@ -139,4 +88,4 @@ rule plot_friction:
         mem_mb=500,
         runtime=5,
     script:
-        "../scripts/plot_friction.py"
+        "../scripts/runin/models/sliding_wear/jobs/plot_friction.py"

@@ -6,47 +6,12 @@ wildcard_constraints:
     level=r"\d+",
 
 
-def study_levels(name):
-    from runin.static_contact import study_sizes
-
-    return list(range(len(study_sizes(*RESOLVED[name]))))
-
-
-def solve_dirs(name):
-    dirs = [f"{RESULTS}/{name}/work/primary"]
-    if len(controls(name)) > 1:
-        dirs.append(f"{RESULTS}/{name}/work/secondary")
-    return dirs
-
-
-def controls(name):
-    return case(name)["solver"]["controls"]
-
-
-def has_mesh_study(name):
-    return bool(case(name)["mesh"].get("study"))
-
-
-def static_targets(name):
-    """Plots of a static scenario, its mesh study's and its sweep's."""
-    outputs = [f"{RESULTS}/{name}/{plot}.png" for plot in plots_of("static_contact")]
-    if has_mesh_study(name):
-        outputs.append(f"{RESULTS}/{name}/mesh_study.png")
-    return outputs
-
-
-TARGETS["static_contact"] = static_targets
-
-
-SWEEP_TARGETS.extend(f"{RESULTS}/{name}/sweep_validation.png" for name in sweeps_of("static_contact"))
-
-
 rule solve_primary:
     wildcard_constraints:
         name=names_of("static_contact"),
     input:
         f"{RESULTS}/{{name}}/resolved.yaml",
-        code("scripts/solve_static.py"),
+        code("scripts/runin/models/static_contact/jobs/solve.py"),
     output:
         directory(f"{RESULTS}/{{name}}/work/primary"),
     log:
@@ -58,7 +23,7 @@ rule solve_primary:
         mem_mb=4000,
         runtime=120,
     script:
-        "../scripts/solve_static.py"
+        "../scripts/runin/models/static_contact/jobs/solve.py"
 
 
 rule solve_secondary:
@@ -67,7 +32,7 @@ rule solve_secondary:
     input:
         f"{RESULTS}/{{name}}/resolved.yaml",
         f"{RESULTS}/{{name}}/work/primary",
-        code("scripts/solve_static.py"),
+        code("scripts/runin/models/static_contact/jobs/solve.py"),
     output:
         directory(f"{RESULTS}/{{name}}/work/secondary"),
     log:
@@ -79,7 +44,7 @@ rule solve_secondary:
         mem_mb=4000,
         runtime=120,
     script:
-        "../scripts/solve_static.py"
+        "../scripts/runin/models/static_contact/jobs/solve.py"
 
 
 rule mesh_study_level:
@@ -87,7 +52,7 @@ rule mesh_study_level:
         name=names_of("static_contact"),
     input:
         f"{RESULTS}/{{name}}/resolved.yaml",
-        code("scripts/solve_static.py"),
+        code("scripts/runin/models/static_contact/jobs/solve.py"),
     output:
         directory(f"{RESULTS}/{{name}}/work/study/{{level}}"),
     log:
@@ -99,7 +64,7 @@ rule mesh_study_level:
         mem_mb=4000,
         runtime=60,
     script:
-        "../scripts/solve_static.py"
+        "../scripts/runin/models/static_contact/jobs/solve.py"
 
 
 rule mesh_study:
@@ -108,17 +73,18 @@ rule mesh_study:
     input:
         resolved=f"{RESULTS}/{{name}}/resolved.yaml",
         levels=lambda wc: expand(f"{RESULTS}/{wc.name}/work/study/{{level}}", level=study_levels(wc.name)),
-        code=code("scripts/mesh_study.py"),
+        code=code("scripts/runin/models/static_contact/jobs/mesh_study.py"),
+        captions=["scripts/runin/models/static_contact/captions/mesh_study.rst"],
     output:
         table=f"{RESULTS}/{{name}}/mesh_study.csv",
-        plot=report(f"{RESULTS}/{{name}}/mesh_study.png", caption="../report/mesh_study.rst",
+        plot=report(f"{RESULTS}/{{name}}/mesh_study.png", caption="../scripts/runin/models/static_contact/captions/mesh_study.rst",
                     category="Validation", subcategory="{name}"),
     threads: 1
     resources:
         mem_mb=1000,
         runtime=10,
     script:
-        "../scripts/mesh_study.py"
+        "../scripts/runin/models/static_contact/jobs/mesh_study.py"
 
 
 rule collect:
@@ -127,7 +93,7 @@ rule collect:
     input:
         resolved=f"{RESULTS}/{{name}}/resolved.yaml",
         runs=lambda wc: solve_dirs(wc.name),
-        code=code("scripts/collect_static.py"),
+        code=code("scripts/runin/models/static_contact/jobs/collect.py"),
     output:
         history=f"{RESULTS}/{{name}}/history.csv",
         profiles=f"{RESULTS}/{{name}}/profiles.csv",
@@ -140,7 +106,7 @@ rule collect:
         mem_mb=1000,
         runtime=10,
     script:
-        "../scripts/collect_static.py"
+        "../scripts/runin/models/static_contact/jobs/collect.py"
 
 
 rule plot:
@@ -153,30 +119,33 @@ rule plot:
         pressure=f"{RESULTS}/{{name}}/pressure.csv",
         depth=f"{RESULTS}/{{name}}/stress_depth.csv",
         summary=f"{RESULTS}/{{name}}/summary.json",
-        code=code("scripts/plot_static.py"),
+        code=code("scripts/runin/models/static_contact/jobs/plot.py"),
+        captions=[f"scripts/runin/models/static_contact/captions/{plot}.rst" for plot in plots_of("static_contact")],
     output:
-        **{plot: report(f"{RESULTS}/{{name}}/{plot}.png", caption=f"../report/{plot}.rst",
+        **{plot: report(f"{RESULTS}/{{name}}/{plot}.png", caption=f"../scripts/runin/models/static_contact/captions/{plot}.rst",
                         category="Static contact", subcategory="{name}") for plot in plots_of("static_contact")},
     threads: 1
     resources:
         mem_mb=1000,
         runtime=10,
     script:
-        "../scripts/plot_static.py"
+        "../scripts/runin/models/static_contact/jobs/plot.py"
 
 
 rule sweep_validation:
     wildcard_constraints:
         name="|".join(sweeps_of("static_contact")) or "(?!)",
     input:
-        lambda wc: expand(f"{RESULTS}/{{member}}/summary.json", member=SWEEPS[wc.name]),
+        summaries=lambda wc: expand(f"{RESULTS}/{{member}}/summary.json", member=SWEEPS[wc.name]),
+        code=code("scripts/runin/models/static_contact/jobs/sweep_validation.py"),
+        captions=["scripts/runin/models/static_contact/captions/sweep_validation.rst"],
     output:
         table=f"{RESULTS}/{{name}}/sweep_validation.csv",
-        plot=report(f"{RESULTS}/{{name}}/sweep_validation.png", caption="../report/sweep_validation.rst",
+        plot=report(f"{RESULTS}/{{name}}/sweep_validation.png", caption="../scripts/runin/models/static_contact/captions/sweep_validation.rst",
                     category="Validation", subcategory="{name}"),
     threads: 1
     resources:
         mem_mb=1000,
         runtime=10,
     script:
-        "../scripts/sweep_validation.py"
+        "../scripts/runin/models/static_contact/jobs/sweep_validation.py"

@@ -439,6 +439,14 @@ def write(root: Path = ROOT) -> None:
         (root / name).write_text(text)
 
 
+def refresh(validation_csv: Path, profile: str, run: list[str], root: Path = ROOT) -> None:
+    """The `docs` rule: snapshot a finished run's validation table, stamp the measurement
+    files that changed, and rewrite the generated pages."""
+    snapshot(validation_csv, profile, run, root)
+    refresh_stamps(root)
+    write(root)
+
+
 if __name__ == "__main__":
     if sys.argv[1:] == ["--stamp"]:
         refresh_stamps(ROOT)

@@ -17,7 +17,7 @@ from conftest import ROOT
 
 #: A static case, a wear loop of two blocks and a closed-form model, at the quick profile.
 RUN = ["ch3_hertz_line", "short_pin", "ch4_giwm_aisi52100"]
-SOLVES = {"solve_primary", "solve_secondary", "wear_block", "mesh_study_level", "friction_effect"}
+SOLVES = {"solve_primary", "solve_secondary", "sliding_wear_block", "mesh_study_level", "friction_effect"}
 
 
 def _copy_checkout(target):
@@ -81,5 +81,5 @@ def test_a_newton_change_reruns_the_solves(finished_copy):
     repo, extra = finished_copy
     _append_comment(repo / "freefem" / "include" / "newton.idp", "// a comment\n")
     planned = _planned(repo, extra)
-    assert {"solve_primary", "wear_block"} <= planned
+    assert {"solve_primary", "sliding_wear_block"} <= planned
     assert "giwm" not in planned and "resolve" not in planned

@@ -7,7 +7,9 @@ the Snakefile, the resolve step and every job ask it.
 
 Every package exposes the same faces:
   defaults(name, case, profile) -> derived   fills the scenario's defaults (solver units)
-  PLOTS: dict family -> list of plot names    results/<name>/<plot>.png of that family
+  PLOTS: dict family -> list of plot names    results/<name>/<plot>.png of every scenario
+  figures(case) -> list of plot names         (optional) PLOTS and those only some scenarios
+                                              have (a mesh study, a friction comparison)
 The entry points of a family's jobs live in the package's modules (see docs/adding_a_model.md).
 """
 from __future__ import annotations
@@ -48,12 +50,19 @@ def family(case: dict) -> str:
     return model
 
 
+def rules_files() -> list[str]:
+    """The rules file of every model package, rules/<package>.smk (the Snakefile includes them)."""
+    return [f"rules/{name}.smk" for name in dict.fromkeys(PACKAGES.values())]
+
+
 def package(name: str) -> ModuleType:
     """The model package of family `name`."""
     return importlib.import_module(f"{__name__}.{PACKAGES[name]}")
 
 
-def plots(case: dict) -> list[str]:
-    """The plots (results/<name>/<plot>.png) of the scenario's family."""
+def figures(case: dict) -> list[str]:
+    """The plots (results/<name>/<plot>.png) of the scenario: its package's figures(case),
+    or the PLOTS of its family."""
     fam = family(case)
-    return list(package(fam).PLOTS[fam])
+    model = package(fam)
+    return model.figures(case) if hasattr(model, "figures") else list(model.PLOTS[fam])

@@ -3,4 +3,6 @@ Archard increments over each revolution's sliding distance, cross-checked by a
 boundary-element loop."""
 from .defaults import defaults  # noqa: F401  (the face the registry calls)
 
+#: The module whose solve_block(case, derived, k, previous, out, log) runs one wear block.
+BLOCK_MODULE = "runin.rolling_sliding"
 PLOTS = {"rolling_sliding_wear": ["wear", "pressure_maps", "worn_profiles"]}

@@ -2,4 +2,6 @@
 cross-checked by a boundary-element loop on the same tip."""
 from .defaults import defaults  # noqa: F401  (the face the registry calls)
 
+#: The module whose solve_block(case, derived, k, previous, out, log) runs one wear block.
+BLOCK_MODULE = "runin.rough_sliding_wear"
 PLOTS = {"rough_sliding_wear": ["wear", "asperities", "pressure_maps", "worn_profiles"]}

@@ -1,13 +1,11 @@
 # Lubricated running-in (load-sharing model): resolve -> EHL reference solve (FreeFEM) ->
 # running-in history (Python) -> plots. The EHL solve checks the film thickness formula.
 
-TARGETS["lubricated_running_in"] = lambda name: [f"{RESULTS}/{name}/{p}.png" for p in plots_of("lubricated_running_in")]
-
 
 rule ehl_reference:
     input:
         resolved=f"{RESULTS}/{{name}}/resolved.yaml",
-        code=code("scripts/ehl_reference.py"),
+        code=code("scripts/runin/models/lubrication/jobs/ehl_reference.py"),
     output:
         film=f"{RESULTS}/{{name}}/ehl_film.csv",
         check=f"{RESULTS}/{{name}}/work/ehl_check.json",
@@ -21,7 +19,7 @@ rule ehl_reference:
         mem_mb=1000,
         runtime=10,
     script:
-        "../scripts/ehl_reference.py"
+        "../scripts/runin/models/lubrication/jobs/ehl_reference.py"
 
 
 rule lubricated_running_in:
@@ -29,7 +27,7 @@ rule lubricated_running_in:
         resolved=f"{RESULTS}/{{name}}/resolved.yaml",
         check=f"{RESULTS}/{{name}}/work/ehl_check.json",
         timing=f"{RESULTS}/{{name}}/work/timing_ehl.json",
-        code=code("scripts/lubricated_run.py"),
+        code=code("scripts/runin/models/lubrication/jobs/run.py"),
     output:
         history=f"{RESULTS}/{{name}}/history.csv",
         sensitivity=f"{RESULTS}/{{name}}/sensitivity.csv",
@@ -41,7 +39,7 @@ rule lubricated_running_in:
         mem_mb=1000,
         runtime=10,
     script:
-        "../scripts/lubricated_run.py"
+        "../scripts/runin/models/lubrication/jobs/run.py"
 
 
 rule plot_lubricated:
@@ -49,11 +47,12 @@ rule plot_lubricated:
         history=f"{RESULTS}/{{name}}/history.csv",
         summary=f"{RESULTS}/{{name}}/summary.json",
         film=f"{RESULTS}/{{name}}/ehl_film.csv",
-        code=code("scripts/plot_lubricated.py"),
+        code=code("scripts/runin/models/lubrication/jobs/plot.py"),
+        captions=["scripts/runin/models/lubrication/captions/load_sharing.rst", "scripts/runin/models/lubrication/captions/ehl_film.rst"],
     output:
-        shares=report(f"{RESULTS}/{{name}}/load_sharing.png", caption="../report/load_sharing.rst",
+        shares=report(f"{RESULTS}/{{name}}/load_sharing.png", caption="../scripts/runin/models/lubrication/captions/load_sharing.rst",
                       category="Lubricated running-in", subcategory="{name}"),
-        film=report(f"{RESULTS}/{{name}}/ehl_film.png", caption="../report/ehl_film.rst",
+        film=report(f"{RESULTS}/{{name}}/ehl_film.png", caption="../scripts/runin/models/lubrication/captions/ehl_film.rst",
                     category="Lubricated running-in", subcategory="{name}"),
     wildcard_constraints:
         name=names_of("lubricated_running_in"),
@@ -62,4 +61,4 @@ rule plot_lubricated:
         mem_mb=500,
         runtime=5,
     script:
-        "../scripts/plot_lubricated.py"
+        "../scripts/runin/models/lubrication/jobs/plot.py"

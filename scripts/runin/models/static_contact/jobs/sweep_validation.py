@@ -8,7 +8,7 @@ from runin import analytic
 from runin.models.static_contact import plots
 
 rows = []
-for path in snakemake.input:
+for path in snakemake.input.summaries:
     document = json.loads(Path(path).read_text())
     m = document["metrics"]
     force = m.get("normal_force_N")

@@ -1,11 +1,10 @@
-# Sliding wear of a rough pin in 3D (runin.rough_sliding_wear): resolve -> block 1 -> ... ->
-# collect -> plots, the wear_block chain of rules/sliding_wear.smk with asperity rows per
-# block (block 1 writes the flat block's compliance, which every later block reads), and
-# the Tamaas loop of rules/rolling_sliding.smk beside the blocks.
+# Rolling-sliding wear of a ball with artificial asperities (runin.models.rough_rolling_sliding):
+# the chain of blocks of rules/wear_loops.smk with asperity rows per block (block 1 writes
+# the flat block's compliance, which every later block reads), and Tamaas running the same
+# asperity loop beside it.
 
-TARGETS["rough_sliding_wear"] = lambda name: [f"{RESULTS}/{name}/{p}.png" for p in plots_of("rough_sliding_wear")]
 
-use rule wear_block as rough_sliding_block with:
+use rule wear_block as rough_rolling_sliding_block with:
     output:
         state=f"{RESULTS}/{{name}}/work/wear/block_{{block}}/state.json",
         worn=f"{RESULTS}/{{name}}/work/wear/block_{{block}}/worn.csv",
@@ -16,24 +15,23 @@ use rule wear_block as rough_sliding_block with:
         fields=directory(f"{RESULTS}/{{name}}/work/wear/block_{{block}}/fe"),
         timing=f"{RESULTS}/{{name}}/work/wear/block_{{block}}/timing.json",
     wildcard_constraints:
-        name=names_of("rough_sliding_wear"),
+        name=names_of("rough_rolling_sliding_wear"),
     resources:
         mem_mb=4000,
         runtime=30,
 
 
-# The same tip, wear law and increments on Tamaas' half-space, beside the FE blocks.
-use rule bem_crosscheck as rough_pin_bem with:
+use rule bem_crosscheck as rough_bem_crosscheck with:
     output:
         history=f"{RESULTS}/{{name}}/bem.csv",
         asperities=f"{RESULTS}/{{name}}/bem_asperities.csv",
         pressure=f"{RESULTS}/{{name}}/bem_pressure.csv",
         timing=f"{RESULTS}/{{name}}/work/timing_bem.json",
     wildcard_constraints:
-        name=names_of("rough_sliding_wear"),
+        name=names_of("rough_rolling_sliding_wear"),
 
 
-rule collect_rough_sliding:
+rule collect_rough_rolling_sliding:
     input:
         resolved=f"{RESULTS}/{{name}}/resolved.yaml",
         blocks=lambda wc: [f"{wear_block_dir(wc.name, b)}/state.json" for b in wear_blocks(wc.name)],
@@ -49,7 +47,7 @@ rule collect_rough_sliding:
         summary=f"{RESULTS}/{{name}}/summary.json",
         fields=directory(f"{RESULTS}/{{name}}/fields"),
     wildcard_constraints:
-        name=names_of("rough_sliding_wear"),
+        name=names_of("rough_rolling_sliding_wear"),
     threads: 1
     resources:
         mem_mb=1000,
@@ -58,7 +56,7 @@ rule collect_rough_sliding:
         "../scripts/collect_rough_wear.py"
 
 
-rule plot_rough_sliding:
+rule plot_rough_rolling_sliding:
     input:
         history=f"{RESULTS}/{{name}}/history.csv",
         asperities=f"{RESULTS}/{{name}}/asperities.csv",
@@ -66,21 +64,23 @@ rule plot_rough_sliding:
         pressure=f"{RESULTS}/{{name}}/pressure.csv",
         profiles=f"{RESULTS}/{{name}}/profiles.csv",
         summary=f"{RESULTS}/{{name}}/summary.json",
-        code=code("scripts/plot_rough_sliding.py"),
+        resolved=f"{RESULTS}/{{name}}/resolved.yaml",
+        code=code("scripts/runin/models/rough_rolling_sliding/jobs/plot.py"),
+        captions=["scripts/runin/models/rough_rolling_sliding/captions/rough_rolling_sliding.rst", "scripts/runin/models/rough_rolling_sliding/captions/asperities.rst", "scripts/runin/models/rough_rolling_sliding/captions/rough_pressure_maps.rst", "scripts/runin/models/rough_rolling_sliding/captions/worn_asperities.rst"],
     output:
-        wear=report(f"{RESULTS}/{{name}}/wear.png", caption="../report/rough_sliding.rst", category="Sliding wear",
-                    subcategory="{name}"),
-        asperities=report(f"{RESULTS}/{{name}}/asperities.png", caption="../report/pin_asperities.rst",
-                          category="Sliding wear", subcategory="{name}"),
-        maps=report(f"{RESULTS}/{{name}}/pressure_maps.png", caption="../report/pin_pressure_maps.rst",
-                    category="Sliding wear", subcategory="{name}"),
-        profiles=report(f"{RESULTS}/{{name}}/worn_profiles.png", caption="../report/pin_worn_profiles.rst",
-                        category="Sliding wear", subcategory="{name}"),
+        wear=report(f"{RESULTS}/{{name}}/wear.png", caption="../scripts/runin/models/rough_rolling_sliding/captions/rough_rolling_sliding.rst",
+                    category="Rolling-sliding wear", subcategory="{name}"),
+        asperities=report(f"{RESULTS}/{{name}}/asperities.png", caption="../scripts/runin/models/rough_rolling_sliding/captions/asperities.rst",
+                          category="Rolling-sliding wear", subcategory="{name}"),
+        maps=report(f"{RESULTS}/{{name}}/pressure_maps.png", caption="../scripts/runin/models/rough_rolling_sliding/captions/rough_pressure_maps.rst",
+                    category="Rolling-sliding wear", subcategory="{name}"),
+        profiles=report(f"{RESULTS}/{{name}}/worn_profiles.png", caption="../scripts/runin/models/rough_rolling_sliding/captions/worn_asperities.rst",
+                        category="Rolling-sliding wear", subcategory="{name}"),
     wildcard_constraints:
-        name=names_of("rough_sliding_wear"),
+        name=names_of("rough_rolling_sliding_wear"),
     threads: 1
     resources:
         mem_mb=500,
         runtime=5,
     script:
-        "../scripts/plot_rough_sliding.py"
+        "../scripts/runin/models/rough_rolling_sliding/jobs/plot.py"
