@@ -28,6 +28,7 @@ from runin.freefem import run as run_freefem  # noqa: E402
 from runin.freefem import write_height_map  # noqa: E402
 from runin.meshing import BlockMeshSpec, build_block_mesh  # noqa: E402
 from runin.roughness import gaussian  # noqa: E402
+from runin.solver_io import Body, ContactOptions, Counterface, Mirror  # noqa: E402
 from runin.static_contact import Step, write_hardening, write_program  # noqa: E402
 
 R, E, NU, YIELD = 5.0, 75.2e3, 0.34, 85.72  # mm, MPa
@@ -57,10 +58,10 @@ def main(force: float, element: float, track: float, steps: int, out: Path) -> p
     program.append(Step(2, 0.0, 0.0, False, 1, float(positions[-1])))
     write_program(program, out / "program.txt")
     write_hardening([(0.0, YIELD)], 0.0, out / "hardening.txt")
-    options = {"mesh": out / "mesh.msh", "program": out / "program.txt", "out": out, "mirror": 0, "E": E, "nu": NU,
-               "cf": 1, "cfR": R, "cfX": float(positions[0]), "body": 4, "bodyProfile": out / "body.txt",
-               "shiftGap": 0, "tol": 1e-8, "maxit": 60, "depthX": 0.0, "depthMax": 2.0 * a, "vtk": 0,
-               "hardening": out / "hardening.txt"}
+    options = ContactOptions(mesh=out / "mesh.msh", program=out / "program.txt", out=out, mirror=Mirror.NONE, E=E,
+                             nu=NU, cf=Counterface.CIRCLE, cfR=R, cfX=float(positions[0]), body=Body.HEIGHT_MAP,
+                             bodyProfile=out / "body.txt", shiftGap=False, tol=1e-8, maxit=60, depthMax=2.0 * a,
+                             vtk=False, hardening=out / "hardening.txt")
     freefem = run_freefem("contact3d.edp", options, out / "freefem.log")
     table = pd.read_csv(out / "steps.tsv", sep="\t")
     rolling = table.iloc[3:-1]

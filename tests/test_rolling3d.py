@@ -2,6 +2,8 @@
 ch3_ball_rough3d), and with slip and wear (ch5_jamari_rolling_sliding): the strip's surface,
 and small real runs through the workflow at the quick profile (ball_rough3d_results): 0.05 N
 and 0.5 N over a 0.08 mm track, two passes; the Jamari ball over 0.06 mm, three revolutions."""
+from dataclasses import replace
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -100,7 +102,7 @@ def test_the_bordered_cg_corrections_reach_the_factorised_solution(ball_rough3d_
     case, derived = scn.resolve(name, raw, "quick")
     run_freefem = rolling.run_freefem
     monkeypatch.setattr(rolling, "run_freefem",
-                        lambda script, options, log: run_freefem(script, {**options, "pcgTol": 0.0}, log))
+                        lambda script, options, log: run_freefem(script, replace(options, pcgTol=0.0), log))
     rolling.solve(case, derived, tmp_path, tmp_path / "freefem.log")
     cg_run = ball_rough3d_results.path(name, "work/rolling")
     cg, factorised = histories.read_solver_profile(cg_run), histories.read_solver_profile(tmp_path)

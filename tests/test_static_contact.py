@@ -1,5 +1,7 @@
 """The static contact pipeline against closed forms and the thesis (chapter 3)."""
 
+from dataclasses import replace
+
 import meshio
 import numpy as np
 import pandas as pd
@@ -158,7 +160,8 @@ def test_the_forces_and_the_tangent_from_the_strain_matrices_are_the_assembled_o
     static_contact.build_mesh(case, derived, tmp_path / "mesh.msh")
     static_contact.write_program(static_contact.program(case, derived, "displacement", case["load"]["interference"]),
                                  tmp_path / "program.txt")
-    options = static_contact.solver_options(case, derived, tmp_path) | {"checkForces": 1, "checkTangent": 1, "vtk": 0}
+    options = replace(static_contact.solver_options(case, derived, tmp_path), checkForces=True, checkTangent=True,
+                      vtk=False)
     run_freefem(static_contact.solver_script(case), options, tmp_path / "freefem.log")
     profile = histories.read_solver_profile(tmp_path)
     steps = pd.read_csv(tmp_path / "steps.tsv", sep="\t")

@@ -197,6 +197,7 @@ def compression(workdir: Path, table, strains, tail: float = 0.0) -> pd.DataFram
     (E 200 GPa, nu 0.3, yield curve `table` [plastic strain, MPa] with slope `tail` beyond it)."""
     from . import freefem
     from .meshing import BodyMeshSpec, build_body_mesh
+    from .solver_io import ContactOptions, Counterface, Mirror, Support
     from .static_contact import CONTROL_CODES, Step, write_hardening, write_program
 
     workdir.mkdir(parents=True, exist_ok=True)
@@ -206,9 +207,10 @@ def compression(workdir: Path, table, strains, tail: float = 0.0) -> pd.DataFram
     write_program([Step(CONTROL_CODES["displacement"], e * 1.0, 0.0, False, 1) for e in strains],
                   workdir / "program.txt")
     write_hardening(table, tail, workdir / "hardening.txt")
-    freefem.run("contact2d.edp", {"mesh": workdir / "mesh.msh", "program": workdir / "program.txt",
-                                  "out": workdir, "hardening": workdir / "hardening.txt", "E": COMPRESSION_E,
-                                  "nu": COMPRESSION_NU, "mirror": 1, "roller": 1, "cf": 0, "vtk": 0},
+    freefem.run("contact2d.edp", ContactOptions(mesh=workdir / "mesh.msh", program=workdir / "program.txt",
+                                                out=workdir, hardening=workdir / "hardening.txt", E=COMPRESSION_E,
+                                                nu=COMPRESSION_NU, mirror=Mirror.HALF, roller=Support.ROLLER,
+                                                cf=Counterface.FLAT, vtk=False),
                 workdir / "freefem.log")
     return pd.read_csv(workdir / "steps.tsv", sep="\t")
 

@@ -14,16 +14,17 @@ import pandas as pd
 
 from . import freefem
 from .lubrication import model_of
+from .solver_io import EhlOptions
 
 
-def options(case: dict, contact, out: Path) -> dict:
-    """Command-line options of ehl_line.edp for the LineContact of a lubricated_running_in scenario."""
+def options(case: dict, contact, out: Path) -> EhlOptions:
+    """Options of ehl_line.edp for the LineContact of a lubricated_running_in scenario."""
     lub, solver = case["lubricant"], case["solver"]
-    inlet, outlet, nodes = solver["ehl_inlet"], solver["ehl_outlet"], solver["ehl_nodes"]
-    return {"R": contact.radius, "w": contact.load_per_length, "Estar": contact.E_star,
-            "eta0": lub["viscosity"], "um": contact.mean_speed, "Z": lub["pressure_viscosity_index"],
-            "pR": lub["roelands_reference_pressure"], "etaInf": lub["roelands_limit_viscosity"],
-            "hguess": contact.film(1.0), "xin": float(inlet), "xout": float(outlet), "n": nodes, "out": out}
+    return EhlOptions(R=contact.radius, w=contact.load_per_length, Estar=contact.E_star, eta0=lub["viscosity"],
+                      um=contact.mean_speed, Z=lub["pressure_viscosity_index"],
+                      pR=lub["roelands_reference_pressure"], etaInf=lub["roelands_limit_viscosity"],
+                      hguess=contact.film(1.0), xin=solver["ehl_inlet"], xout=solver["ehl_outlet"],
+                      n=solver["ehl_nodes"], out=out)
 
 
 def solve(case: dict, derived: dict, work: Path, log: Path) -> tuple[pd.DataFrame, dict]:

@@ -1,7 +1,8 @@
 """Running FreeFEM: environment, command line, log and wall time, and the project's plugin.
 
-Parameters reach the solver as command-line options (read by freefem/include/params.idp)
-and, for tables, as files whose paths are options; nothing is pasted into FreeFEM source.
+Parameters reach the solver as command-line options (the records of runin.solver_io, which
+mirror the scripts' getARGV options) and, for tables, as files whose paths are options;
+nothing is pasted into FreeFEM source.
 The solver loads one plugin of this project, freefem/plugins/RuninSolver.cpp (MUMPS
 factorisations that keep their analysis, the plastic part of the consistent tangent); it is
 compiled with FreeFEM's ff-c++ the first time a run needs it, and again whenever its source
@@ -11,14 +12,16 @@ from __future__ import annotations
 
 import fcntl
 import hashlib
-import numbers
 import os
 import re
 import shutil
 import subprocess
 import tempfile
 import time
+from dataclasses import replace
 from pathlib import Path
+
+from .solver_io import ContactOptions, EhlOptions, to_argv
 
 ROOT = Path(__file__).resolve().parents[2]
 FREEFEM_DIR = ROOT / "freefem"
@@ -125,19 +128,16 @@ def environment(threads: int = 1) -> dict:
     return env
 
 
-def run(script: str, options: dict, log: Path, threads: int = 1) -> float:
-    """Run freefem/<script> with `-key value` options; return the wall time in s.
+def run(script: str, options: ContactOptions | EhlOptions, log: Path, threads: int = 1) -> float:
+    """Run freefem/<script> with the command line of the options record `options`
+    (solver_io.to_argv; a contact or compliance record left at params.idp's direct solver
+    runs on this process's, direct_solver()); return the wall time in s.
 
     Raises FreeFemError naming the log on a non-zero exit status.
     """
-    command = [executable(), "-nw", "-v", "0", str(FREEFEM_DIR / script)]
-    options = {"directSolver": direct_solver(), **options}
-    for key, value in options.items():
-        if isinstance(value, Path):
-            value = value.resolve()  # FreeFEM runs in freefem/, where its includes are
-        if isinstance(value, numbers.Real) and not isinstance(value, (bool, numbers.Integral)):
-            value = repr(float(value))  # numpy scalars too: FreeFEM reads plain numbers only
-        command += [f"-{key}", str(value)]
+    if isinstance(options, ContactOptions) and options.directSolver == ContactOptions.directSolver:
+        options = replace(options, directSolver=direct_solver())
+    command = [executable(), "-nw", "-v", "0", str(FREEFEM_DIR / script)] + to_argv(options)
     log.parent.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
     with open(log, "w") as out:

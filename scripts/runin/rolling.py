@@ -18,6 +18,7 @@ Units: mm, N, MPa.
 from __future__ import annotations
 
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -29,6 +30,7 @@ from .histories import force_column, read_info, read_surface, read_surface_3d
 from .meshing import BlockMeshSpec, BodyMeshSpec, build_block_mesh, build_body_mesh
 from .roughness import Surface, gaussian, summit_labels
 from .scenario import is_rough
+from .solver_io import Body, Mirror
 from .static_contact import CONTROL_CODES, Step, body_profile, solver_options, write_program
 
 
@@ -162,14 +164,14 @@ def solve(case: dict, derived: dict, workdir: Path, log: Path) -> dict:
     meshing = time.perf_counter() - t0
     steps = program(case, derived)
     write_program(steps, workdir / "program.txt")
-    options = solver_options(case, derived, workdir)
     strip = strip_map(case, derived) if is_3d(case) and is_rough(case) else None
-    options.update(mirror=0, cfX=steps[0].x, depthX=depth_line_x(case, derived, strip), shiftGap=int(not is_rough(case)))
+    options = replace(solver_options(case, derived, workdir), mirror=Mirror.NONE, cfX=steps[0].x,
+                      depthX=depth_line_x(case, derived, strip), shiftGap=not is_rough(case))
     if strip is not None:
         write_height_map(workdir / "body.txt", *strip)
-        options.update(body=4, bodyProfile=workdir / "body.txt")
+        options = replace(options, body=Body.HEIGHT_MAP, bodyProfile=workdir / "body.txt")
     if is_worn(case):  # Archard wear over each rolling step's sliding distance slip dx
-        options["wearRate"] = case["wear"]["specific_wear_rate"] * derived["slip"]
+        options = replace(options, wearRate=case["wear"]["specific_wear_rate"] * derived["slip"])
     freefem = run_freefem("contact3d.edp" if is_3d(case) else "contact2d.edp", options, log)
     return {"meshing": meshing, "freefem": freefem, "solves": 1, "rolling_steps": len(steps),
             "mesh_triangles": stats.triangles, "mesh_min_quality": stats.min_quality}

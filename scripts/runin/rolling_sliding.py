@@ -51,6 +51,7 @@ from .analytic import crossed_radii
 from .freefem import run as run_freefem
 from .histories import contact_edge, read_info
 from .meshing import BlockMeshSpec, build_block_mesh
+from .solver_io import Body, ComplianceOptions, Counterface, Mirror
 from .static_contact import write_table
 from .wear import Compliance, chained_rows, contact_solve, nodal_pressure
 
@@ -253,12 +254,12 @@ def solve_block(case: dict, derived: dict, k: int, previous: Path | None, out: P
     meshing = time.perf_counter() - t0
     R_x, R_y = radii(case)
     load = case["load"]["normal_force"]
-    options = {"mesh": fe / "mesh.msh", "out": fe, "mirror": 2, "E": derived["body_modulus"],
-               "nu": case["material"]["nu"], "cf": 3, "cfR": R_x, "cfRy": R_y, "cfX": 0.0,
-               "body": 3, "bodyProfile": fe / "body.txt", "tol": case["solver"]["tolerance"],
-               "maxit": case["solver"]["max_iterations"], "depthX": 0.0, "depthMax": 3.0 * spec.zone_x[1],
-               "vtk": int(case["output"]["vtk"]), "force": load, "guess": 0.5 * derived["hertz_approach"],
-               "zone": spec.zone_x[1] * (1 + 1e-9), "zoneY": spec.zone_y * (1 + 1e-9)}
+    options = ComplianceOptions(mesh=fe / "mesh.msh", out=fe, mirror=Mirror.QUARTER, E=derived["body_modulus"],
+                                nu=case["material"]["nu"], cf=Counterface.PARABOLOID, cfR=R_x, cfRy=R_y,
+                                body=Body.REVOLUTION, bodyProfile=fe / "body.txt", tol=case["solver"]["tolerance"],
+                                maxit=case["solver"]["max_iterations"], depthMax=3.0 * spec.zone_x[1],
+                                vtk=bool(case["output"]["vtk"]), force=load, guess=0.5 * derived["hertz_approach"],
+                                zone=spec.zone_x[1] * (1 + 1e-9), zoneY=spec.zone_y * (1 + 1e-9))
     freefem = run_freefem("compliance3d.edp", options, log)
     comp = Compliance.read(fe / "compliance.txt")
     grid = Grid.of(comp, spec.zone_y / round(spec.zone_y / h))

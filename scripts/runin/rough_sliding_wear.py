@@ -49,6 +49,7 @@ from .meshing import BlockMeshSpec, build_block_mesh
 from .rolling_sliding import write_block
 from .roughness import Surface, asperity_heights, gaussian, summit_labels
 from .sliding_wear import block_edges
+from .solver_io import Body, ComplianceOptions, Counterface, Mirror
 from .rough_rolling_sliding import Solver, fe_solver
 from .wear import Compliance, asperity_block_tables, chained_rows
 
@@ -317,13 +318,13 @@ def solve_block(case: dict, derived: dict, k: int, previous: Path | None, out: P
     loop = loop_of(case, derived, grid_of(case, comp))
     write_body_map(loop.grid, loop.z, worn, fe / "body.txt")
     R, half = case["geometry"]["radius"], spec.zone_x[1]
-    options = {"mesh": fe / "mesh.msh", "out": fe, "mirror": 0, "E": derived["body_modulus"],
-               "nu": case["material"]["nu"], "cf": 3, "cfR": R, "cfRy": R, "cfX": 0.0, "body": 4,
-               "bodyProfile": fe / "body.txt", "tol": case["solver"]["tolerance"],
-               "maxit": case["solver"]["max_iterations"], "depthX": 0.0, "depthMax": half,
-               "vtk": int(case["output"]["vtk"]), "force": case["load"]["normal_force"],
-               "guess": derived["hertz_approach"], "zone": half * (1 + 1e-9), "zoneY": half * (1 + 1e-9),
-               "compliance": int(previous is None)}
+    options = ComplianceOptions(mesh=fe / "mesh.msh", out=fe, mirror=Mirror.NONE, E=derived["body_modulus"],
+                                nu=case["material"]["nu"], cf=Counterface.PARABOLOID, cfR=R, cfRy=R,
+                                body=Body.HEIGHT_MAP, bodyProfile=fe / "body.txt", tol=case["solver"]["tolerance"],
+                                maxit=case["solver"]["max_iterations"], depthMax=half,
+                                vtk=bool(case["output"]["vtk"]), force=case["load"]["normal_force"],
+                                guess=derived["hertz_approach"], zone=half * (1 + 1e-9), zoneY=half * (1 + 1e-9),
+                                compliance=previous is None)
     freefem = run_freefem("compliance3d.edp", options, log)
     if previous is None:
         comp = on_grid(Compliance.read(fe / "compliance.txt"), loop.grid)

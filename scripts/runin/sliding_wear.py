@@ -21,6 +21,7 @@ import pandas as pd
 
 from .freefem import run as run_freefem
 from .meshing import BodyMeshSpec, build_body_mesh, top_points
+from .solver_io import Body, ComplianceOptions
 from .static_contact import solver_options, write_table
 from .wear import Compliance, WearControl, chained_rows, run_block
 
@@ -84,12 +85,11 @@ def solve_block(case: dict, derived: dict, k: int, previous: Path | None, out: P
     write_table(stations, profile(stations), fe / "body.txt")
     meshing = time.perf_counter() - t0
     load = case["load"]["normal_force"]
-    options = solver_options(case, derived, fe)
-    options.pop("program")
     R = case["geometry"]["radius"]
     # UMFPACK: a compliance that repeats to the last bit (freefem/include/compliance.idp).
-    options.update(force=load, guess=state["contact_radius_mm"] ** 2 / (2.0 * R), zone=zone, body=2,
-                   bodyProfile=fe / "body.txt", directSolver="umfpack")
+    options = ComplianceOptions.of(solver_options(case, derived, fe), force=load,
+                                   guess=state["contact_radius_mm"] ** 2 / (2.0 * R), zone=zone, body=Body.TABLE,
+                                   bodyProfile=fe / "body.txt", directSolver="umfpack")
     freefem = run_freefem("compliance2d.edp", options, log)
     comp = Compliance.read(fe / "compliance.txt")
     solver = case["solver"]

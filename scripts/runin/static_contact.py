@@ -7,13 +7,14 @@ lift-off step that leaves the residual (unloaded) state. Plastic state carries o
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
 
 from .freefem import run as run_freefem
 from .meshing import BlockMeshSpec, BodyMeshSpec, build_block_mesh, build_body_mesh
+from .solver_io import Axi, Body, ContactOptions, Counterface, Mirror
 
 CONTROL_CODES = {"displacement": 0, "force": 1, "lift_off": 2}
 
@@ -117,29 +118,30 @@ def write_hardening(table, tail: float, path: Path) -> None:
     path.write_text("\n".join(rows) + "\n")
 
 
-def solver_options(case: dict, derived: dict, workdir: Path) -> dict:
-    """Command-line options of contact2d.edp."""
-    pin = case["geometry"]["kind"] == "pin_on_flat"
-    options = {
-        "mesh": workdir / "mesh.msh", "program": workdir / "program.txt", "out": workdir,
-        "axi": int(case["dimension"] == "axisymmetric"),
-        "mirror": {"plane_strain": 1, "axisymmetric": 0, "3d": 1 if sliding_friction(case) else 2}[case["dimension"]],
-        "mu": sliding_friction(case),
-        "E": derived["body_modulus"], "nu": case["material"]["nu"],
-        "cf": 0 if pin else 1, "cfR": case["geometry"]["radius"], "cfX": 0.0,
-        "body": 1 if pin else 0, "bodyR": case["geometry"]["radius"],
-        "tol": case["solver"]["tolerance"], "maxit": case["solver"]["max_iterations"],
-        "depthX": 0.0, "depthMax": case["output"]["depth_line"], "vtk": int(case["output"]["vtk"]),
-    }
+def solver_options(case: dict, derived: dict, workdir: Path) -> ContactOptions:
+    """Options of contact2d.edp and contact3d.edp for the files of `workdir`; writes the
+    tables they name (counterface, body, yield curve)."""
+    geometry = case["geometry"]
+    pin = geometry["kind"] == "pin_on_flat"
+    mirror = {"plane_strain": Mirror.HALF, "axisymmetric": Mirror.NONE,
+              "3d": Mirror.HALF if sliding_friction(case) else Mirror.QUARTER}[case["dimension"]]
+    options = ContactOptions(
+        mesh=workdir / "mesh.msh", program=workdir / "program.txt", out=workdir,
+        axi=Axi.AXISYMMETRIC if case["dimension"] == "axisymmetric" else Axi.PLANE_STRAIN, mirror=mirror,
+        mu=sliding_friction(case), E=derived["body_modulus"], nu=case["material"]["nu"],
+        cf=Counterface.FLAT if pin else Counterface.CIRCLE, cfR=geometry["radius"],
+        body=Body.SPHERICAL_CAP if pin else Body.FLAT, bodyR=geometry["radius"],
+        tol=case["solver"]["tolerance"], maxit=case["solver"]["max_iterations"],
+        depthMax=case["output"]["depth_line"], vtk=bool(case["output"]["vtk"]))
     if "counterface_profile" in derived:
         write_table(*derived["counterface_profile"], workdir / "counterface.txt")
-        options.update(cf=2, cfProfile=workdir / "counterface.txt")
+        options = replace(options, cf=Counterface.TABLE, cfProfile=workdir / "counterface.txt")
     if "body_profile" in derived:
         write_table(*derived["body_profile"], workdir / "body.txt")
-        options.update(body=2, bodyProfile=workdir / "body.txt")
+        options = replace(options, body=Body.TABLE, bodyProfile=workdir / "body.txt")
     if derived["hardening_table"] is not None:
         write_hardening(derived["hardening_table"], derived["hardening_tail_slope"], workdir / "hardening.txt")
-        options["hardening"] = workdir / "hardening.txt"
+        options = replace(options, hardening=workdir / "hardening.txt")
     return options
 
 

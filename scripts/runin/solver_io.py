@@ -1,0 +1,178 @@
+"""The interface to FreeFEM: the options of its scripts as records, their command line, and
+the table files they read.
+
+A FreeFEM script reads its options from the command line, `-name value`, with
+`getARGV("-name", default)`: the contact solver (contact2d.edp, contact3d.edp) those of
+freefem/include/params.idp, the compliance scripts (compliance2d.edp, compliance3d.edp)
+those and the ones of freefem/include/compliance.idp, the EHL line contact (ehl_line.edp)
+its own. Each record here mirrors one such set: a field per option, named as the option,
+with the script's default (tests/test_solver_io.py holds them to the scripts); integer
+codes are IntEnums. The one exception: a path option defaults to None, which leaves the
+script its own default (a file name relative to freefem/, where FreeFEM runs, or "", no
+file).
+
+`to_argv` writes a record's command line, the runner (runin.freefem.run) passes it on.
+Units: mm, N (N/mm in plane strain), MPa, s.
+"""
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, fields, replace
+from enum import IntEnum
+from pathlib import Path
+
+
+class Axi(IntEnum):
+    """The 2D body's kinematics, option -axi."""
+
+    PLANE_STRAIN = 0
+    AXISYMMETRIC = 1  #: x is the radius
+
+
+class Mirror(IntEnum):
+    """The model's symmetry planes, option -mirror: its forces are those of the whole body."""
+
+    NONE = 0  #: the whole body (and every axisymmetric one: the axis is no mirror)
+    HALF = 1  #: 2D: the half body x >= 0, mirrored at x = 0; 3D: one plane, x = 0 or y = 0 (the mesh's)
+    QUARTER = 2  #: 3D only: the planes x = 0 and y = 0
+
+
+class Counterface(IntEnum):
+    """The rigid counterface, option -cf (freefem/include/surfaces.idp)."""
+
+    FLAT = 0  #: the plane y = 0
+    CIRCLE = 1  #: a circle (2D) or sphere (3D) of radius cfR centred above x = cfX
+    TABLE = 2  #: a table of its lower surface (cfProfile, x relative to cfX)
+    PARABOLOID = 3  #: an elliptic paraboloid of principal radii cfR (along x) and cfRy (3D, along y)
+
+
+class Body(IntEnum):
+    """The undeformed top surface of the body, option -body (freefem/include/surfaces.idp)."""
+
+    FLAT = 0  #: the plane y = 0
+    SPHERICAL_CAP = 1  #: a cap of radius bodyR, its apex at the origin (a pin or ball)
+    TABLE = 2  #: a table along x (bodyProfile)
+    REVOLUTION = 3  #: a table along the lateral coordinate (bodyProfile): a 3D worn body of revolution
+    HEIGHT_MAP = 4  #: a height map over x and the lateral coordinate (bodyProfile, write_height_map; 3D)
+
+
+class Support(IntEnum):
+    """The support of the bottom, option -roller."""
+
+    CLAMPED = 0
+    ROLLER = 1  #: vertical displacement only
+
+
+@dataclass(frozen=True, kw_only=True)
+class ContactOptions:
+    """The options of contact2d.edp and contact3d.edp (freefem/include/params.idp), in mm,
+    N and MPa."""
+
+    mesh: Path | None = None  #: the body's gmsh mesh
+    out: Path | None = None  #: the output folder
+    program: Path | None = None  #: the load program (write_program)
+    hardening: Path | None = None  #: the yield curve (write_hardening); None: an elastic body
+    axi: Axi = Axi.PLANE_STRAIN
+    mirror: Mirror = Mirror.NONE
+    E: float = 70000.0  #: Young's modulus [MPa]
+    nu: float = 0.3  #: Poisson's ratio
+    cf: Counterface = Counterface.CIRCLE
+    cfProfile: Path | None = None  #: the counterface's table (write_table)
+    cfR: float = 1.0  #: the counterface's radius [mm] (along x)
+    cfRy: float = 1.0  #: its radius along y [mm] (paraboloid)
+    cfX: float = 0.0  #: its position along x [mm]
+    #: the approach counts from the first point to touch, else (rough bodies, summits at
+    #: y <= 0) from the plane y = 0 that the counterface's lowest point touches at approach 0
+    shiftGap: bool = True
+    body: Body = Body.FLAT
+    bodyR: float = 1.0  #: the radius of the body's cap [mm]
+    bodyProfile: Path | None = None  #: the body's table (write_table) or height map (write_height_map)
+    #: Archard wear of every rolling step, wearRate p |dx| [mm] for a counterface move dx:
+    #: wearRate = k_D slip [mm^2/N]; 0: none
+    wearRate: float = 0.0
+    roller: Support = Support.CLAMPED
+    mu: float = 0.0  #: Coulomb friction of a counterface fully sliding along +x: traction mu p
+    #: the sparse direct solver: mumps, or umfpack (repeats to the last bit); left at mumps,
+    #: the runner puts in the process's (runin.freefem.direct_solver)
+    directSolver: str = "mumps"
+    tol: float = 1e-9  #: the Newton residual of the free DOFs, relative
+    maxit: int = 60  #: Newton/active-set iterations per load step
+    checkForces: bool = False  #: the internal forces also assembled, their gap reported
+    checkTangent: bool = False  #: the plastic tangent also assembled, its gap reported
+    #: the forcing term of the conjugate-gradient Newton corrections: their linear residual
+    #: relative to the Newton residual (0: a factorisation for every tangent; -1: 0.1 in 3D, 0 in 2D)
+    pcgTol: float = -1.0
+    pcgMaxit: int = 10  #: CG iterations before a correction gives up
+    pcgRefresh: int = 5  #: CG iterations after which the next correction refactorises
+    depthX: float = 0.0  #: x of the line of stress against depth [mm]
+    depthMax: float = 1.0  #: its length [mm]
+    depthN: int = 200  #: its points
+    vtk: bool = True  #: the fields of the saved steps
+
+
+@dataclass(frozen=True, kw_only=True)
+class ComplianceOptions(ContactOptions):
+    """The options of compliance2d.edp and compliance3d.edp: the contact solver's (no load
+    program is read) and those of freefem/include/compliance.idp."""
+
+    force: float = 1.0  #: the normal force of the contact solve [N, N/mm in plane strain]
+    guess: float = 1e-4  #: the approach it starts from [mm]
+    zone: float = 0.1  #: surface DOFs with |x| <= zone [mm] enter the compliance
+    zoneY: float = 1e30  #: and |y| <= zoneY [mm] (3D)
+    compliance: bool = True  #: False: the contact solve and its fields only
+
+    @classmethod
+    def of(cls, contact: ContactOptions, **changes) -> ComplianceOptions:
+        """The compliance run of the body, counterface and solver of `contact`, with `changes`."""
+        return replace(cls(**asdict(contact)), program=None, **changes)
+
+
+@dataclass(frozen=True, kw_only=True)
+class EhlOptions:
+    """The options of ehl_line.edp: an isothermal EHL line contact (Roelands viscosity,
+    Dowson-Higginson density), in mm, N, MPa and s."""
+
+    R: float = 10.0  #: the reduced radius of curvature [mm]
+    w: float = 10.0  #: the load per unit length [N/mm]
+    Estar: float = 1e5  #: the contact modulus, 1/E* = sum (1 - nu^2)/E [MPa]
+    eta0: float = 1e-8  #: the inlet viscosity [MPa s]
+    um: float = 1000.0  #: the mean entrainment speed (u1 + u2)/2 [mm/s]
+    Z: float = 0.6  #: Roelands' pressure-viscosity index
+    pR: float = 196.0  #: Roelands' reference pressure [MPa]
+    etaInf: float = 6.31e-11  #: Roelands' limit viscosity [MPa s]
+    rhoC1: float = 590.0  #: Dowson-Higginson's constant C1 [MPa]
+    rhoC2: float = 1.34  #: and C2
+    hguess: float = 1e-4  #: the central film thickness to start from [mm]
+    xin: float = -4.5  #: the grid's inlet end, in Hertz half widths
+    xout: float = 1.5  #: its outlet end
+    n: int = 301  #: its nodes
+    tol: float = 1e-10  #: Newton's tolerance
+    maxit: int = 100  #: Newton's iterations
+    out: Path | None = None  #: the film table (and out.info beside it)
+
+
+def _text(default, value) -> str:
+    """An option's value as FreeFEM reads it, by the type of its default: a path absolute
+    (FreeFEM runs in freefem/), a real as repr (the very double; numpy scalars too), an
+    integer code or flag as its number."""
+    if default is None:
+        return str(Path(value).resolve())
+    if isinstance(default, str):
+        return str(value)
+    if isinstance(default, float):
+        return repr(float(value))
+    return str(int(value))
+
+
+def to_argv(options: ContactOptions | EhlOptions) -> list[str]:
+    """The command line `-name value ...` of an options record: every option whose text
+    differs from its default's (a path whenever it is given); FreeFEM reads the others'
+    defaults, the same numbers."""
+    argv = []
+    for field in fields(options):
+        value = getattr(options, field.name)
+        if value is None:
+            continue
+        text = _text(field.default, value)
+        if field.default is None or text != _text(field.default, field.default):
+            argv += [f"-{field.name}", text]
+    return argv
