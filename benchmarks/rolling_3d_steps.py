@@ -25,11 +25,10 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "scripts"))
 from runin.analytic import contact_modulus, hertz_point  # noqa: E402
 from runin.freefem import run as run_freefem  # noqa: E402
-from runin.freefem import write_height_map  # noqa: E402
 from runin.meshing import BlockMeshSpec, build_block_mesh  # noqa: E402
 from runin.roughness import gaussian  # noqa: E402
-from runin.solver_io import Body, ContactOptions, Counterface, Mirror  # noqa: E402
-from runin.static_contact import Step, write_hardening, write_program  # noqa: E402
+from runin.solver_io import (Body, ContactOptions, Control, Counterface, Mirror, Step, write_hardening,  # noqa: E402
+                             write_height_map, write_program)
 
 R, E, NU, YIELD = 5.0, 75.2e3, 0.34, 85.72  # mm, MPa
 RA, CORRELATION, SEED = 1e-3, 0.020, 1  # mm
@@ -50,12 +49,12 @@ def main(force: float, element: float, track: float, steps: int, out: Path) -> p
     sample = CORRELATION / 8.0
     n_x, n_y = int(math.ceil(zone_x / sample)) + 1, int(math.ceil(zone_y / sample)) + 1
     surface = gaussian((2 * n_x + 1, 2 * n_y + 1), sample, CORRELATION, SEED, Ra=RA)
-    write_height_map(out / "body.txt", surface.heights - surface.heights.max(), -n_x * sample, -n_y * sample, sample)
+    write_height_map(surface.heights - surface.heights.max(), -n_x * sample, -n_y * sample, sample, out / "body.txt")
     positions = np.linspace(-0.5 * track, 0.5 * track, steps + 1)
     guess = a * a / R
-    program = [Step(1, force * k / 3, guess, False, 1, float(positions[0])) for k in range(1, 4)]
-    program += [Step(1, force, guess, False, 1, float(x)) for x in positions[1:]]
-    program.append(Step(2, 0.0, 0.0, False, 1, float(positions[-1])))
+    program = [Step(Control.FORCE, force * k / 3, guess, False, 1, float(positions[0])) for k in range(1, 4)]
+    program += [Step(Control.FORCE, force, guess, False, 1, float(x)) for x in positions[1:]]
+    program.append(Step(Control.LIFT_OFF, 0.0, 0.0, False, 1, float(positions[-1])))
     write_program(program, out / "program.txt")
     write_hardening([(0.0, YIELD)], 0.0, out / "hardening.txt")
     options = ContactOptions(mesh=out / "mesh.msh", program=out / "program.txt", out=out, mirror=Mirror.NONE, E=E,

@@ -40,6 +40,7 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from rolling_steps import roll_pass, scenario_case, shipped, smooth_case  # noqa: E402
 from runin import rolling  # noqa: E402
+from runin.solver_io import Control  # noqa: E402
 
 FRACTIONS = (0.5, 0.25, 0.125)
 HALF_WIDTHS = 40
@@ -76,7 +77,7 @@ def roll(fraction: float, scenario: str, load: float, mesh: int | str) -> dict:
     first, steps, surface, dofs, wall = roll_pass(case, derived)
     x0, _, dx = rolling.track(case, derived)
     x, sinking = surface["x_mm"].to_numpy(), -1e3 * surface["uy_mm"].to_numpy()
-    rolled = steps[(steps["control"] != rolling.CONTROL_CODES["lift_off"]) & (steps["counterface_x_mm"] != x0)]
+    rolled = steps[(steps["control"] != Control.LIFT_OFF) & (steps["counterface_x_mm"] != x0)]
     row.update(step_fraction=fraction, step_um=1e3 * dx, dofs=dofs, rolling_steps=len(rolled),
                newton_iterations_per_step=rolled["iterations"].mean())
     if scenario == "ch3_rolling_smooth":

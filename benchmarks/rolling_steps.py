@@ -21,6 +21,7 @@ sys.path.insert(0, str(ROOT / "scripts"))
 
 from runin import histories, rolling  # noqa: E402
 from runin import scenario as scn  # noqa: E402
+from runin.solver_io import Control  # noqa: E402
 
 HALF_WIDTHS = 24
 
@@ -59,7 +60,7 @@ def roll_pass(case: dict, derived: dict) -> tuple[dict, pd.DataFrame, pd.DataFra
         wall = time.perf_counter() - start
         first = rolling.collect(case, derived, run)[2]["passes"][0]
         steps = pd.read_csv(run / "steps.tsv", sep="\t")
-        lift_off = int(steps.loc[steps["control"] == rolling.CONTROL_CODES["lift_off"], "step"].iloc[0])
+        lift_off = int(steps.loc[steps["control"] == Control.LIFT_OFF, "step"].iloc[0])
         surface = histories.read_surface(run / f"surface_{lift_off:04d}.txt")
         return first, steps, surface, histories.read_info(run)["ndof"], wall
 

@@ -1,5 +1,6 @@
 """The options records of runin.solver_io mirror the getARGV options of the FreeFEM scripts
-one to one, and their command line carries every value exactly."""
+one to one, their command line carries every value exactly, and the table writers write the
+formats the scripts read."""
 import re
 import subprocess
 from dataclasses import fields
@@ -102,3 +103,16 @@ def test_the_defaults_left_out_reach_freefem_as_the_same_doubles(tmp_path):
                           env=freefem.environment(), capture_output=True, text=True, stdin=subprocess.DEVNULL)
     assert "differ 0" in done.stdout, done.stdout + done.stderr
 
+
+def test_the_writers_write_the_documented_formats(tmp_path):
+    sio.write_table(np.array([0.0, 0.5]), [0.0, -1e-3], tmp_path / "table.txt")
+    assert (tmp_path / "table.txt").read_text() == "2\n0.0 0.0\n0.5 -0.001\n"
+    sio.write_program([sio.Step(sio.Control.FORCE, 1.5, 1e-4, True, 1, -0.25),
+                       sio.Step(sio.Control.LIFT_OFF, 0.0, 0.0, False, 2)], tmp_path / "program.txt")
+    assert (tmp_path / "program.txt").read_text() == "2\n1 1.5 0.0001 1 1 -0.25\n2 0.0 0.0 0 2 0.0\n"
+    sio.write_hardening([[0.0, 500.0], [0.5, 1500.0]], 2000.0, tmp_path / "hardening.txt")
+    assert (tmp_path / "hardening.txt").read_text() == "2 2000.0\n0.0 500.0\n0.5 1500.0\n"
+    heights = np.array([[0.0, 1.0, 2.0], [3.0, 4.0, 5.0]])  # heights[i, j] at (x0 + i s, y0 + j s)
+    sio.write_height_map(heights, -1.0, -2, 0.5, tmp_path / "map.txt")
+    assert (tmp_path / "map.txt").read_text() == "2 3 -1.0 -2.0 0.5 0.5\n" + "".join(
+        f"{v}\n" for v in [0.0, 3.0, 1.0, 4.0, 2.0, 5.0])  # x fastest

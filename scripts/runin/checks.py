@@ -197,15 +197,13 @@ def compression(workdir: Path, table, strains, tail: float = 0.0) -> pd.DataFram
     (E 200 GPa, nu 0.3, yield curve `table` [plastic strain, MPa] with slope `tail` beyond it)."""
     from . import freefem
     from .meshing import BodyMeshSpec, build_body_mesh
-    from .solver_io import ContactOptions, Counterface, Mirror, Support
-    from .static_contact import CONTROL_CODES, Step, write_hardening, write_program
+    from .solver_io import ContactOptions, Control, Counterface, Mirror, Step, Support, write_hardening, write_program
 
     workdir.mkdir(parents=True, exist_ok=True)
     spec = BodyMeshSpec(x_min=0.0, x_max=1.0, depth=1.0, zone=(0.0, 1.0), h_contact=0.25, h_far=0.25,
                         zone_depth=1.0, axis=True)
     build_body_mesh(workdir / "mesh.msh", spec)
-    write_program([Step(CONTROL_CODES["displacement"], e * 1.0, 0.0, False, 1) for e in strains],
-                  workdir / "program.txt")
+    write_program([Step(Control.DISPLACEMENT, e * 1.0, 0.0, False, 1) for e in strains], workdir / "program.txt")
     write_hardening(table, tail, workdir / "hardening.txt")
     freefem.run("contact2d.edp", ContactOptions(mesh=workdir / "mesh.msh", program=workdir / "program.txt",
                                                 out=workdir, hardening=workdir / "hardening.txt", E=COMPRESSION_E,

@@ -1,8 +1,8 @@
 """Running FreeFEM: environment, command line, log and wall time, and the project's plugin.
 
 Parameters reach the solver as command-line options (the records of runin.solver_io, which
-mirror the scripts' getARGV options) and, for tables, as files whose paths are options;
-nothing is pasted into FreeFEM source.
+mirror the scripts' getARGV options) and, for tables, as files whose paths are options
+(written by runin.solver_io); nothing is pasted into FreeFEM source.
 The solver loads one plugin of this project, freefem/plugins/RuninSolver.cpp (MUMPS
 factorisations that keep their analysis, the plastic part of the consistent tangent); it is
 compiled with FreeFEM's ff-c++ the first time a run needs it, and again whenever its source
@@ -164,14 +164,4 @@ def version() -> str:
         return out.stdout.strip() or "unknown"
     except (OSError, subprocess.SubprocessError):
         return "unknown"
-
-
-def write_height_map(path: Path, heights, x0: float, y0: float, spacing: float) -> None:
-    """A height map [mm] for freefem/include/surfaces.idp (readMap, body kind 4): heights[i, j]
-    at (x0 + i spacing, y0 + j spacing), written x fastest."""
-    import numpy as np
-
-    z = np.asarray(heights, dtype=float)
-    header = f"{z.shape[0]} {z.shape[1]} {float(x0)!r} {float(y0)!r} {float(spacing)!r} {float(spacing)!r}"
-    Path(path).write_text(header + "\n" + "\n".join(repr(float(v)) for v in z.T.ravel()) + "\n")
 

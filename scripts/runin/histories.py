@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .static_contact import CONTROL_CODES
+from .solver_io import Control
 
 
 def force_column(history_or_dimension) -> str:
@@ -133,7 +133,7 @@ def step_history(run_dir: Path, dimension: str, surfaces: dict[int, pd.DataFrame
         surface = surfaces[int(s["step"])]
         x, p, act = surface["x_mm"].to_numpy(), surface["p_MPa"].to_numpy(), surface["active"].to_numpy()
         edge = contact_edge(x, p, act)
-        lifted = int(s["control"]) == CONTROL_CODES["lift_off"]
+        lifted = int(s["control"]) == Control.LIFT_OFF
         force = float(s["force"])
         row = {"step": int(s["step"]), "pass": int(s["cycle"]), force_col: force,
                "interference_um": 0.0 if lifted else 1e3 * float(s["delta_mm"]),

@@ -25,13 +25,12 @@ import numpy as np
 import pandas as pd
 
 from .freefem import run as run_freefem
-from .freefem import write_height_map
 from .histories import force_column, read_info, read_surface, read_surface_3d
 from .meshing import BlockMeshSpec, BodyMeshSpec, build_block_mesh, build_body_mesh
 from .roughness import Surface, gaussian, summit_labels
 from .scenario import is_rough
-from .solver_io import Body, Mirror
-from .static_contact import CONTROL_CODES, Step, body_profile, solver_options, write_program
+from .solver_io import Body, Control, Mirror, Step, write_height_map, write_program
+from .static_contact import body_profile, solver_options
 
 
 def is_3d(case: dict) -> bool:
@@ -100,7 +99,7 @@ def program(case: dict, derived: dict) -> list[Step]:
     load = case["load"]
     control = "force" if "normal_force" in load else "displacement"
     peak = load["normal_force"] if control == "force" else load["interference"]
-    code, n_load = CONTROL_CODES[control], case["solver"]["load_steps"]
+    code, n_load = Control[control.upper()], case["solver"]["load_steps"]
     size = derived["contact_size_estimate"]
     guess = size**2 / (2.0 * case["geometry"]["radius"])
     x0, x1, _ = track(case, derived)
@@ -110,7 +109,7 @@ def program(case: dict, derived: dict) -> list[Step]:
         save = cycle in shown
         steps += [Step(code, peak * k / n_load, guess, False, cycle, x0) for k in range(1, n_load + 1)]
         steps += [Step(code, peak, guess, save and i == middle, cycle, float(x)) for i, x in enumerate(positions)]
-        steps.append(Step(CONTROL_CODES["lift_off"], 0.0, 0.0, save, cycle, x1))
+        steps.append(Step(Control.LIFT_OFF, 0.0, 0.0, save, cycle, x1))
     return steps
 
 
@@ -168,7 +167,7 @@ def solve(case: dict, derived: dict, workdir: Path, log: Path) -> dict:
     options = replace(solver_options(case, derived, workdir), mirror=Mirror.NONE, cfX=steps[0].x,
                       depthX=depth_line_x(case, derived, strip), shiftGap=not is_rough(case))
     if strip is not None:
-        write_height_map(workdir / "body.txt", *strip)
+        write_height_map(*strip, workdir / "body.txt")
         options = replace(options, body=Body.HEIGHT_MAP, bodyProfile=workdir / "body.txt")
     if is_worn(case):  # Archard wear over each rolling step's sliding distance slip dx
         options = replace(options, wearRate=case["wear"]["specific_wear_rate"] * derived["slip"])
@@ -228,7 +227,8 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
         "step": steps["step"], "pass": steps["cycle"], "counterface_x_mm": steps["counterface_x_mm"],
         force_column(case["dimension"]): steps["force"], "interference_um": 1e3 * steps["delta_mm"],
         "max_pressure_MPa": steps["max_pressure_MPa"], "max_von_mises_MPa": steps["max_von_mises_MPa"],
-        "max_equivalent_plastic_strain": steps["max_eq_plastic_strain"], "loaded": steps["control"] != 2,
+        "max_equivalent_plastic_strain": steps["max_eq_plastic_strain"],
+        "loaded": steps["control"] != Control.LIFT_OFF,
     })
     first = {column: 0.0 for column in history.columns}
     first.update(step=0, **{"pass": 0, "loaded": False, "counterface_x_mm": float(steps["counterface_x_mm"].iloc[0])})
@@ -250,7 +250,7 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
         history["sliding_distance_m"] = 1e-3 * derived["slip"] * distance
         history["time_s"] = distance / case["motion"]["velocity_1"]
         history["wear_depth_um"] = np.concatenate([[0.0], 1e3 * steps["max_wear_mm"]])
-    lift_offs = steps[steps["control"] == CONTROL_CODES["lift_off"]]
+    lift_offs = steps[steps["control"] == Control.LIFT_OFF]
     x0, x1, dx = track(case, derived)
     eighth = 0.125 * (x1 - x0)  # how steadily the track's middle rolled
     loaded_steps = middle_steps(case, derived)

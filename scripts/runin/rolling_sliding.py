@@ -51,8 +51,7 @@ from .analytic import crossed_radii
 from .freefem import run as run_freefem
 from .histories import contact_edge, read_info
 from .meshing import BlockMeshSpec, build_block_mesh
-from .solver_io import Body, ComplianceOptions, Counterface, Mirror
-from .static_contact import write_table
+from .solver_io import Body, ComplianceOptions, Counterface, Mirror, write_table
 from .wear import Compliance, chained_rows, contact_solve, nodal_pressure
 
 

@@ -45,11 +45,10 @@ import pandas as pd
 
 from .analytic import hertz_elliptic
 from .freefem import run as run_freefem
-from .freefem import write_height_map
 from .meshing import BlockMeshSpec, build_block_mesh
 from .rolling_sliding import block_edges, control_of, motion_of, radii, write_block
 from .roughness import asperity_heights
-from .solver_io import Body, ComplianceOptions, Counterface, Mirror
+from .solver_io import Body, ComplianceOptions, Counterface, Mirror, write_height_map
 from .wear import Compliance, asperity_block_tables, chained_rows, contact_solve, nodal_pressure
 
 #: The thesis' asperity numbers (Fig. 5.18-5.21): lattice site (i along x, j along y).
@@ -327,7 +326,7 @@ def write_body_map(loop: Loop, worn: np.ndarray, path: Path) -> None:
     rows = np.arange(loop.n_rows)
     a = ix % loop.m
     z = loop.cell_heights[a[:, None], rows[None, :]] - worn[a[:, None], rows[None, :]]  # (x, row)
-    write_height_map(path, z, ix[0] * nodes.spacing, 0.0, nodes.spacing)
+    write_height_map(z, ix[0] * nodes.spacing, 0.0, nodes.spacing, path)
 
 
 def solve_block(case: dict, derived: dict, k: int, previous: Path | None, out: Path, log: Path) -> dict:

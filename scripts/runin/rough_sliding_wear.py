@@ -44,12 +44,11 @@ import pandas as pd
 
 from .analytic import hertz_point
 from .freefem import run as run_freefem
-from .freefem import write_height_map
 from .meshing import BlockMeshSpec, build_block_mesh
 from .rolling_sliding import write_block
 from .roughness import Surface, asperity_heights, gaussian, summit_labels
 from .sliding_wear import block_edges
-from .solver_io import Body, ComplianceOptions, Counterface, Mirror
+from .solver_io import Body, ComplianceOptions, Counterface, Mirror, write_height_map
 from .rough_rolling_sliding import Solver, fe_solver
 from .wear import Compliance, asperity_block_tables, chained_rows
 
@@ -292,7 +291,7 @@ def loop_of(case: dict, derived: dict, grid: Grid) -> Loop:
 def write_body_map(grid: Grid, z: np.ndarray, worn: np.ndarray, path: Path) -> None:
     """The worn tip's roughness (z [mm] on the grid minus the wear) as FreeFEM's height map
     (surfaces.idp, body kind 4)."""
-    write_height_map(path, z - worn.reshape(z.shape), grid.axis[0], grid.axis[0], grid.spacing)
+    write_height_map(z - worn.reshape(z.shape), grid.axis[0], grid.axis[0], grid.spacing, path)
 
 
 def solve_block(case: dict, derived: dict, k: int, previous: Path | None, out: Path, log: Path) -> dict:

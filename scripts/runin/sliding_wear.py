@@ -21,8 +21,8 @@ import pandas as pd
 
 from .freefem import run as run_freefem
 from .meshing import BodyMeshSpec, build_body_mesh, top_points
-from .solver_io import Body, ComplianceOptions
-from .static_contact import solver_options, write_table
+from .solver_io import Body, ComplianceOptions, write_table
+from .static_contact import solver_options
 from .wear import Compliance, WearControl, chained_rows, run_block
 
 

@@ -12,6 +12,9 @@ script its own default (a file name relative to freefem/, where FreeFEM runs, or
 file).
 
 `to_argv` writes a record's command line, the runner (runin.freefem.run) passes it on.
+Tables whose paths are options are written here too: profiles (write_table), the load
+program (write_program of Steps), the yield curve (write_hardening) and height maps
+(write_height_map).
 Units: mm, N (N/mm in plane strain), MPa, s.
 """
 from __future__ import annotations
@@ -19,6 +22,8 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, fields, replace
 from enum import IntEnum
 from pathlib import Path
+
+import numpy as np
 
 
 class Axi(IntEnum):
@@ -60,6 +65,14 @@ class Support(IntEnum):
 
     CLAMPED = 0
     ROLLER = 1  #: vertical displacement only
+
+
+class Control(IntEnum):
+    """The control of a load step of the program file (freefem/include/program.idp)."""
+
+    DISPLACEMENT = 0  #: the target is the approach [mm]
+    FORCE = 1  #: the target is the normal force [N, N/mm in plane strain]
+    LIFT_OFF = 2  #: the counterface leaves the body: the residual state
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -176,3 +189,47 @@ def to_argv(options: ContactOptions | EhlOptions) -> list[str]:
         if field.default is None or text != _text(field.default, field.default):
             argv += [f"-{field.name}", text]
     return argv
+
+
+@dataclass(frozen=True)
+class Step:
+    """A load step of the program file: its control, its target (an approach [mm] or a force
+    [N, N/mm in plane strain]), the initial overlap [mm] of the first active set under force
+    control from no contact, whether it saves the stress-depth line and the fields, its
+    cycle (pass), and the position x [mm] of the counterface."""
+
+    control: Control
+    target: float
+    guess: float
+    save: bool
+    cycle: int
+    x: float = 0.0
+
+
+def write_program(steps: list[Step], path: Path) -> None:
+    """The program file of freefem/include/program.idp: "n", then n lines
+    "control target guess save cycle x"."""
+    lines = [f"{len(steps)}"] + [f"{int(s.control)} {s.target!r} {s.guess!r} {int(s.save)} {s.cycle} {s.x!r}"
+                                 for s in steps]
+    path.write_text("\n".join(lines) + "\n")
+
+
+def write_table(x, z, path: Path) -> None:
+    """A table of freefem/include/surfaces.idp (readTable): "n", then n lines "x z" [mm]."""
+    rows = [f"{len(x)}"] + [f"{float(a)!r} {float(b)!r}" for a, b in zip(x, z)]
+    path.write_text("\n".join(rows) + "\n")
+
+
+def write_hardening(table, tail: float, path: Path) -> None:
+    """The yield curve file of freefem/include/plasticity.idp: "n tail", then the n rows
+    "plastic strain, stress [MPa]"; past the last row the curve goes on with slope `tail` [MPa]."""
+    rows = [f"{len(table)} {tail!r}"] + [f"{e!r} {s!r}" for e, s in table]
+    path.write_text("\n".join(rows) + "\n")
+
+
+def write_height_map(heights, x0: float, y0: float, spacing: float, path: Path) -> None:
+    """A height map of freefem/include/surfaces.idp (readMap, Body.HEIGHT_MAP): "nx ny x0 y0
+    dx dy", then the heights [mm] heights[i, j] at (x0 + i spacing, y0 + j spacing), x fastest."""
+    z = np.asarray(heights, dtype=float)
+    header = f"{z.shape[0]} {z.shape[1]} {float(x0)!r} {float(y0)!r} {float(spacing)!r} {float(spacing)!r}"
+    Path(path).write_text(header + "\n" + "\n".join(repr(float(v)) for v in z.T.ravel()) + "\n")

@@ -7,26 +7,15 @@ lift-off step that leaves the residual (unloaded) state. Plastic state carries o
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 
 from .freefem import run as run_freefem
 from .meshing import BlockMeshSpec, BodyMeshSpec, build_block_mesh, build_body_mesh
-from .solver_io import Axi, Body, ContactOptions, Counterface, Mirror
-
-CONTROL_CODES = {"displacement": 0, "force": 1, "lift_off": 2}
-
-
-@dataclass(frozen=True)
-class Step:
-    control: int  # CONTROL_CODES
-    target: float  # approach [mm] or force [N, N/mm]
-    guess: float  # force control from no contact: initial overlap of the first active set [mm]
-    save: bool  # write stress-depth line and VTU field
-    cycle: int
-    x: float = 0.0  # position of the counterface [mm]
+from .solver_io import (Axi, Body, ContactOptions, Control, Counterface, Mirror, Step, write_hardening, write_program,
+                        write_table)
 
 
 def body_profile(case: dict, derived: dict):
@@ -39,12 +28,6 @@ def body_profile(case: dict, derived: dict):
         return None
     R = geometry["radius"]
     return lambda x: -(R - np.sqrt(np.maximum(R**2 - np.asarray(x) ** 2, 0.0)))
-
-
-def write_table(x, z, path: Path) -> None:
-    """Table file of freefem/include/contact.idp: "n" then n lines "x z"."""
-    rows = [f"{len(x)}"] + [f"{float(a)!r} {float(b)!r}" for a, b in zip(x, z)]
-    path.write_text("\n".join(rows) + "\n")
 
 
 def mesh_spec(case: dict, contact_size: float | None = None) -> BodyMeshSpec:
@@ -92,7 +75,7 @@ def program(case: dict, derived: dict, control: str, peak: float) -> list[Step]:
     """Load steps of every cycle: ramp to `peak`, ramp down, lift off."""
     solver = case["solver"]
     n_load, n_unload = solver["load_steps"], solver["unload_steps"]
-    code = CONTROL_CODES[control]
+    code = Control[control.upper()]
     size = derived["contact_size_estimate"]
     guess = size**2 / (2.0 * case["geometry"]["radius"])
     steps = []
@@ -101,21 +84,8 @@ def program(case: dict, derived: dict, control: str, peak: float) -> list[Step]:
             steps.append(Step(code, peak * k / n_load, guess, k == n_load, cycle))
         for k in range(n_unload - 1, 0, -1):
             steps.append(Step(code, peak * k / n_unload, guess, False, cycle))
-        steps.append(Step(CONTROL_CODES["lift_off"], 0.0, 0.0, True, cycle))
+        steps.append(Step(Control.LIFT_OFF, 0.0, 0.0, True, cycle))
     return steps
-
-
-def write_program(steps: list[Step], path: Path) -> None:
-    lines = [f"{len(steps)}"] + [f"{s.control} {s.target!r} {s.guess!r} {int(s.save)} {s.cycle} {s.x!r}"
-                                 for s in steps]
-    path.write_text("\n".join(lines) + "\n")
-
-
-def write_hardening(table, tail: float, path: Path) -> None:
-    """Yield curve file of freefem/include/plasticity.idp: "n tail" then the rows
-    [plastic strain, MPa]; past the last row the curve goes on with slope `tail` [MPa]."""
-    rows = [f"{len(table)} {tail!r}"] + [f"{e!r} {s!r}" for e, s in table]
-    path.write_text("\n".join(rows) + "\n")
 
 
 def solver_options(case: dict, derived: dict, workdir: Path) -> ContactOptions:
@@ -167,7 +137,7 @@ def peak_of(workdir: Path, control: str) -> float:
 
     steps = pd.read_csv(workdir / "steps.tsv", sep="\t")
     column = "force" if control == "force" else "delta_mm"
-    return float(steps.loc[steps["control"] != CONTROL_CODES["lift_off"], column].max())
+    return float(steps.loc[steps["control"] != Control.LIFT_OFF, column].max())
 
 
 def peak_load(case: dict) -> tuple[str, float]:
