@@ -228,6 +228,20 @@ def block_mesh_spec(case: dict, derived: dict, semi_axis_y: float) -> BlockMeshS
                          zone_depth=zone_x, grading=mesh["grading"], structured_top=True)
 
 
+def fe_options(case: dict, derived: dict, fe: Path, spec: BlockMeshSpec, radii_xy: tuple[float, float],
+               **options) -> ComplianceOptions:
+    """The compliance3d.edp run of a wear block in its FreeFEM folder `fe` (mesh.msh, the
+    body's table or height map body.txt): the scenario's body, solver and output settings,
+    a rigid paraboloid of principal radii `radii_xy` [mm] over x = 0 at the scenario's
+    normal force [N], the compliance over the fine zone of `spec` (widened by a part in
+    1e9: its edge's DOFs belong to it); `options` gives the rest."""
+    return ComplianceOptions(mesh=fe / "mesh.msh", out=fe, bodyProfile=fe / "body.txt", E=derived["body_modulus"],
+                             nu=case["material"]["nu"], cf=Counterface.PARABOLOID, cfR=radii_xy[0], cfRy=radii_xy[1],
+                             tol=case["solver"]["tolerance"], maxit=case["solver"]["max_iterations"],
+                             vtk=bool(case["output"]["vtk"]), force=case["load"]["normal_force"],
+                             zone=spec.zone_x[1] * (1 + 1e-9), zoneY=spec.zone_y * (1 + 1e-9), **options)
+
+
 def initial_state(derived: dict) -> dict:
     return {"revolutions": 0, "step": 0, "sliding_distance_mm": 0.0, "semi_axis_y_mm": derived["hertz_semi_axis_y"]}
 
@@ -253,12 +267,8 @@ def solve_block(case: dict, derived: dict, k: int, previous: Path | None, out: P
     meshing = time.perf_counter() - t0
     R_x, R_y = radii(case)
     load = case["load"]["normal_force"]
-    options = ComplianceOptions(mesh=fe / "mesh.msh", out=fe, mirror=Mirror.QUARTER, E=derived["body_modulus"],
-                                nu=case["material"]["nu"], cf=Counterface.PARABOLOID, cfR=R_x, cfRy=R_y,
-                                body=Body.REVOLUTION, bodyProfile=fe / "body.txt", tol=case["solver"]["tolerance"],
-                                maxit=case["solver"]["max_iterations"], depthMax=3.0 * spec.zone_x[1],
-                                vtk=bool(case["output"]["vtk"]), force=load, guess=0.5 * derived["hertz_approach"],
-                                zone=spec.zone_x[1] * (1 + 1e-9), zoneY=spec.zone_y * (1 + 1e-9))
+    options = fe_options(case, derived, fe, spec, (R_x, R_y), mirror=Mirror.QUARTER, body=Body.REVOLUTION,
+                         depthMax=3.0 * spec.zone_x[1], guess=0.5 * derived["hertz_approach"])
     freefem = run_freefem("compliance3d.edp", options, log)
     comp = Compliance.read(fe / "compliance.txt")
     grid = Grid.of(comp, spec.zone_y / round(spec.zone_y / h))

@@ -46,9 +46,9 @@ import pandas as pd
 from .analytic import hertz_elliptic
 from .freefem import run as run_freefem
 from .meshing import BlockMeshSpec, build_block_mesh
-from .rolling_sliding import block_edges, control_of, motion_of, radii, write_block
+from .rolling_sliding import block_edges, control_of, fe_options, motion_of, radii, write_block
 from .roughness import asperity_heights
-from .solver_io import Body, ComplianceOptions, Counterface, Mirror, write_height_map
+from .solver_io import Body, Mirror, write_height_map
 from .wear import Compliance, asperity_block_tables, chained_rows, contact_solve, nodal_pressure
 
 #: The thesis' asperity numbers (Fig. 5.18-5.21): lattice site (i along x, j along y).
@@ -349,14 +349,8 @@ def solve_block(case: dict, derived: dict, k: int, previous: Path | None, out: P
         state = {"revolutions": 0, "step": 0, "sliding_distance_mm": 0.0, "approach_mm": derived["hertz_approach"]}
     else:
         state = json.loads((previous / "state.json").read_text())
-    R_x, R_y = radii(case)
-    options = ComplianceOptions(mesh=fe / "mesh.msh", out=fe, mirror=Mirror.HALF, E=derived["body_modulus"],
-                                nu=case["material"]["nu"], cf=Counterface.PARABOLOID, cfR=R_x, cfRy=R_y,
-                                body=Body.HEIGHT_MAP, bodyProfile=fe / "body.txt", tol=case["solver"]["tolerance"],
-                                maxit=case["solver"]["max_iterations"], depthMax=spec.zone_x[1],
-                                vtk=bool(case["output"]["vtk"]), force=case["load"]["normal_force"],
-                                guess=derived["hertz_approach"], zone=spec.zone_x[1] * (1 + 1e-9),
-                                zoneY=spec.zone_y * (1 + 1e-9), compliance=previous is None)
+    options = fe_options(case, derived, fe, spec, radii(case), mirror=Mirror.HALF, body=Body.HEIGHT_MAP,
+                         depthMax=spec.zone_x[1], guess=derived["hertz_approach"], compliance=previous is None)
     if previous is None:  # the fresh ball on the zone's grid, which the compliance's DOFs will be
         loop = loop_of(case, derived, Nodes(*_zone_grid(spec, h), h, mirrored=True))
         worn = np.zeros((loop.m, loop.n_rows))

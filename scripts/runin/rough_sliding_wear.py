@@ -45,10 +45,10 @@ import pandas as pd
 from .analytic import hertz_point
 from .freefem import run as run_freefem
 from .meshing import BlockMeshSpec, build_block_mesh
-from .rolling_sliding import write_block
+from .rolling_sliding import fe_options, write_block
 from .roughness import Surface, asperity_heights, gaussian, summit_labels
 from .sliding_wear import block_edges
-from .solver_io import Body, ComplianceOptions, Counterface, Mirror, write_height_map
+from .solver_io import Body, Mirror, write_height_map
 from .rough_rolling_sliding import Solver, fe_solver
 from .wear import Compliance, asperity_block_tables, chained_rows
 
@@ -316,14 +316,9 @@ def solve_block(case: dict, derived: dict, k: int, previous: Path | None, out: P
         worn = np.load(previous / "worn.npy")
     loop = loop_of(case, derived, grid_of(case, comp))
     write_body_map(loop.grid, loop.z, worn, fe / "body.txt")
-    R, half = case["geometry"]["radius"], spec.zone_x[1]
-    options = ComplianceOptions(mesh=fe / "mesh.msh", out=fe, mirror=Mirror.NONE, E=derived["body_modulus"],
-                                nu=case["material"]["nu"], cf=Counterface.PARABOLOID, cfR=R, cfRy=R,
-                                body=Body.HEIGHT_MAP, bodyProfile=fe / "body.txt", tol=case["solver"]["tolerance"],
-                                maxit=case["solver"]["max_iterations"], depthMax=half,
-                                vtk=bool(case["output"]["vtk"]), force=case["load"]["normal_force"],
-                                guess=derived["hertz_approach"], zone=half * (1 + 1e-9), zoneY=half * (1 + 1e-9),
-                                compliance=previous is None)
+    R = case["geometry"]["radius"]
+    options = fe_options(case, derived, fe, spec, (R, R), mirror=Mirror.NONE, body=Body.HEIGHT_MAP,
+                         depthMax=spec.zone_x[1], guess=derived["hertz_approach"], compliance=previous is None)
     freefem = run_freefem("compliance3d.edp", options, log)
     if previous is None:
         comp = on_grid(Compliance.read(fe / "compliance.txt"), loop.grid)
