@@ -44,11 +44,11 @@ import pandas as pd
 
 from .analytic import hertz_point
 from .freefem import run as run_freefem
-from .freefem import write_height_map
 from .meshing import BlockMeshSpec, build_block_mesh
-from .rolling_sliding import write_block
+from .rolling_sliding import fe_options, write_block
 from .roughness import Surface, asperity_heights, gaussian, summit_labels
 from .sliding_wear import block_edges
+from .solver_io import Body, Mirror, write_height_map
 from .rough_rolling_sliding import Solver, fe_solver
 from .wear import Compliance, asperity_block_tables, chained_rows
 
@@ -291,7 +291,7 @@ def loop_of(case: dict, derived: dict, grid: Grid) -> Loop:
 def write_body_map(grid: Grid, z: np.ndarray, worn: np.ndarray, path: Path) -> None:
     """The worn tip's roughness (z [mm] on the grid minus the wear) as FreeFEM's height map
     (surfaces.idp, body kind 4)."""
-    write_height_map(path, z - worn.reshape(z.shape), grid.axis[0], grid.axis[0], grid.spacing)
+    write_height_map(z - worn.reshape(z.shape), grid.axis[0], grid.axis[0], grid.spacing, path)
 
 
 def solve_block(case: dict, derived: dict, k: int, previous: Path | None, out: Path, log: Path) -> dict:
@@ -316,14 +316,9 @@ def solve_block(case: dict, derived: dict, k: int, previous: Path | None, out: P
         worn = np.load(previous / "worn.npy")
     loop = loop_of(case, derived, grid_of(case, comp))
     write_body_map(loop.grid, loop.z, worn, fe / "body.txt")
-    R, half = case["geometry"]["radius"], spec.zone_x[1]
-    options = {"mesh": fe / "mesh.msh", "out": fe, "mirror": 0, "E": derived["body_modulus"],
-               "nu": case["material"]["nu"], "cf": 3, "cfR": R, "cfRy": R, "cfX": 0.0, "body": 4,
-               "bodyProfile": fe / "body.txt", "tol": case["solver"]["tolerance"],
-               "maxit": case["solver"]["max_iterations"], "depthX": 0.0, "depthMax": half,
-               "vtk": int(case["output"]["vtk"]), "force": case["load"]["normal_force"],
-               "guess": derived["hertz_approach"], "zone": half * (1 + 1e-9), "zoneY": half * (1 + 1e-9),
-               "compliance": int(previous is None)}
+    R = case["geometry"]["radius"]
+    options = fe_options(case, derived, fe, spec, (R, R), mirror=Mirror.NONE, body=Body.HEIGHT_MAP,
+                         depthMax=spec.zone_x[1], guess=derived["hertz_approach"], compliance=previous is None)
     freefem = run_freefem("compliance3d.edp", options, log)
     if previous is None:
         comp = on_grid(Compliance.read(fe / "compliance.txt"), loop.grid)

@@ -7,25 +7,15 @@ lift-off step that leaves the residual (unloaded) state. Plastic state carries o
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 
 from .freefem import run as run_freefem
 from .meshing import BlockMeshSpec, BodyMeshSpec, build_block_mesh, build_body_mesh
-
-CONTROL_CODES = {"displacement": 0, "force": 1, "lift_off": 2}
-
-
-@dataclass(frozen=True)
-class Step:
-    control: int  # CONTROL_CODES
-    target: float  # approach [mm] or force [N, N/mm]
-    guess: float  # force control from no contact: initial overlap of the first active set [mm]
-    save: bool  # write stress-depth line and VTU field
-    cycle: int
-    x: float = 0.0  # position of the counterface [mm]
+from .solver_io import (Axi, Body, ContactOptions, Control, Counterface, Mirror, Step, write_hardening, write_program,
+                        write_table)
 
 
 def body_profile(case: dict, derived: dict):
@@ -38,12 +28,6 @@ def body_profile(case: dict, derived: dict):
         return None
     R = geometry["radius"]
     return lambda x: -(R - np.sqrt(np.maximum(R**2 - np.asarray(x) ** 2, 0.0)))
-
-
-def write_table(x, z, path: Path) -> None:
-    """Table file of freefem/include/contact.idp: "n" then n lines "x z"."""
-    rows = [f"{len(x)}"] + [f"{float(a)!r} {float(b)!r}" for a, b in zip(x, z)]
-    path.write_text("\n".join(rows) + "\n")
 
 
 def mesh_spec(case: dict, contact_size: float | None = None) -> BodyMeshSpec:
@@ -91,7 +75,7 @@ def program(case: dict, derived: dict, control: str, peak: float) -> list[Step]:
     """Load steps of every cycle: ramp to `peak`, ramp down, lift off."""
     solver = case["solver"]
     n_load, n_unload = solver["load_steps"], solver["unload_steps"]
-    code = CONTROL_CODES[control]
+    code = Control[control.upper()]
     size = derived["contact_size_estimate"]
     guess = size**2 / (2.0 * case["geometry"]["radius"])
     steps = []
@@ -100,46 +84,34 @@ def program(case: dict, derived: dict, control: str, peak: float) -> list[Step]:
             steps.append(Step(code, peak * k / n_load, guess, k == n_load, cycle))
         for k in range(n_unload - 1, 0, -1):
             steps.append(Step(code, peak * k / n_unload, guess, False, cycle))
-        steps.append(Step(CONTROL_CODES["lift_off"], 0.0, 0.0, True, cycle))
+        steps.append(Step(Control.LIFT_OFF, 0.0, 0.0, True, cycle))
     return steps
 
 
-def write_program(steps: list[Step], path: Path) -> None:
-    lines = [f"{len(steps)}"] + [f"{s.control} {s.target!r} {s.guess!r} {int(s.save)} {s.cycle} {s.x!r}"
-                                 for s in steps]
-    path.write_text("\n".join(lines) + "\n")
-
-
-def write_hardening(table, tail: float, path: Path) -> None:
-    """Yield curve file of freefem/include/plasticity.idp: "n tail" then the rows
-    [plastic strain, MPa]; past the last row the curve goes on with slope `tail` [MPa]."""
-    rows = [f"{len(table)} {tail!r}"] + [f"{e!r} {s!r}" for e, s in table]
-    path.write_text("\n".join(rows) + "\n")
-
-
-def solver_options(case: dict, derived: dict, workdir: Path) -> dict:
-    """Command-line options of contact2d.edp."""
-    pin = case["geometry"]["kind"] == "pin_on_flat"
-    options = {
-        "mesh": workdir / "mesh.msh", "program": workdir / "program.txt", "out": workdir,
-        "axi": int(case["dimension"] == "axisymmetric"),
-        "mirror": {"plane_strain": 1, "axisymmetric": 0, "3d": 1 if sliding_friction(case) else 2}[case["dimension"]],
-        "mu": sliding_friction(case),
-        "E": derived["body_modulus"], "nu": case["material"]["nu"],
-        "cf": 0 if pin else 1, "cfR": case["geometry"]["radius"], "cfX": 0.0,
-        "body": 1 if pin else 0, "bodyR": case["geometry"]["radius"],
-        "tol": case["solver"]["tolerance"], "maxit": case["solver"]["max_iterations"],
-        "depthX": 0.0, "depthMax": case["output"]["depth_line"], "vtk": int(case["output"]["vtk"]),
-    }
+def solver_options(case: dict, derived: dict, workdir: Path) -> ContactOptions:
+    """Options of contact2d.edp and contact3d.edp for the files of `workdir`; writes the
+    tables they name (counterface, body, yield curve)."""
+    geometry = case["geometry"]
+    pin = geometry["kind"] == "pin_on_flat"
+    mirror = {"plane_strain": Mirror.HALF, "axisymmetric": Mirror.NONE,
+              "3d": Mirror.HALF if sliding_friction(case) else Mirror.QUARTER}[case["dimension"]]
+    options = ContactOptions(
+        mesh=workdir / "mesh.msh", program=workdir / "program.txt", out=workdir,
+        axi=Axi.AXISYMMETRIC if case["dimension"] == "axisymmetric" else Axi.PLANE_STRAIN, mirror=mirror,
+        mu=sliding_friction(case), E=derived["body_modulus"], nu=case["material"]["nu"],
+        cf=Counterface.FLAT if pin else Counterface.CIRCLE, cfR=geometry["radius"],
+        body=Body.SPHERICAL_CAP if pin else Body.FLAT, bodyR=geometry["radius"],
+        tol=case["solver"]["tolerance"], maxit=case["solver"]["max_iterations"],
+        depthMax=case["output"]["depth_line"], vtk=bool(case["output"]["vtk"]))
     if "counterface_profile" in derived:
         write_table(*derived["counterface_profile"], workdir / "counterface.txt")
-        options.update(cf=2, cfProfile=workdir / "counterface.txt")
+        options = replace(options, cf=Counterface.TABLE, cfProfile=workdir / "counterface.txt")
     if "body_profile" in derived:
         write_table(*derived["body_profile"], workdir / "body.txt")
-        options.update(body=2, bodyProfile=workdir / "body.txt")
+        options = replace(options, body=Body.TABLE, bodyProfile=workdir / "body.txt")
     if derived["hardening_table"] is not None:
         write_hardening(derived["hardening_table"], derived["hardening_tail_slope"], workdir / "hardening.txt")
-        options["hardening"] = workdir / "hardening.txt"
+        options = replace(options, hardening=workdir / "hardening.txt")
     return options
 
 
@@ -165,7 +137,7 @@ def peak_of(workdir: Path, control: str) -> float:
 
     steps = pd.read_csv(workdir / "steps.tsv", sep="\t")
     column = "force" if control == "force" else "delta_mm"
-    return float(steps.loc[steps["control"] != CONTROL_CODES["lift_off"], column].max())
+    return float(steps.loc[steps["control"] != Control.LIFT_OFF, column].max())
 
 
 def peak_load(case: dict) -> tuple[str, float]:
