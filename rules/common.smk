@@ -131,8 +131,8 @@ def solve_dirs(name):
 
 
 def study_levels(name):
-    """The levels of the scenario's mesh study (runin.static_contact.study_sizes)."""
-    from runin.static_contact import study_sizes
+    """The levels of the scenario's mesh study (runin.models.static_contact.solve.study_sizes)."""
+    from runin.models.static_contact.solve import study_sizes
 
     return list(range(len(study_sizes(*RESOLVED[name]))))
 

@@ -1,13 +1,14 @@
 """Snakemake job: a wear loop on Tamaas' boundary elements (runin.bem), the FE loop's
 independent cross-check: bem.csv (history), bem_pressure.csv (maps), timing; for a rough
-ball (runin.rough_rolling_sliding) or a rough pin (runin.rough_sliding_wear) also
+ball (runin.models.rough_rolling_sliding.loop) or a rough pin (runin.models.rough_sliding_wear.loop) also
 bem_asperities.csv."""
 import json
 import time
 from pathlib import Path
 
-from runin import bem, provenance, rolling_sliding
+from runin import bem, provenance
 from runin import scenario as scn
+from runin.models.rolling_sliding import loop as rolling_sliding
 from runin.resolve import load_resolved
 
 name, case, derived = load_resolved(snakemake.input.resolved)

@@ -1,16 +1,17 @@
 """Snakemake job: history, asperities, pressure, profiles, fields and summary of a rough wear
-scenario (a rough rolling-sliding ball, runin.rough_rolling_sliding, or a rough pin,
-runin.rough_sliding_wear) from its blocks and the Tamaas cross-check."""
+scenario (a rough rolling-sliding ball, runin.models.rough_rolling_sliding.loop, or a rough pin,
+runin.models.rough_sliding_wear.loop) from its blocks and the Tamaas cross-check."""
 import json
 import shutil
 from pathlib import Path
 
 import pandas as pd
-
-from runin import provenance, rough_rolling_sliding, rough_sliding_wear, summary
-from runin.resolve import load_resolved
+from runin import provenance, summary
+from runin.models.rough_rolling_sliding import loop as rough_rolling_sliding
 from runin.models.rough_rolling_sliding.metrics import rough_rolling_sliding_metrics
+from runin.models.rough_sliding_wear import loop as rough_sliding_wear
 from runin.models.rough_sliding_wear.metrics import rough_sliding_metrics
+from runin.resolve import load_resolved
 
 name, case, derived = load_resolved(snakemake.input.resolved)
 pin = case["model"] == "sliding_wear"

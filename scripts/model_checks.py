@@ -5,7 +5,6 @@ import time
 from pathlib import Path
 
 import pandas as pd
-
 from runin import checks, freefem
 from runin.validation import COLUMNS
 

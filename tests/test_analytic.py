@@ -1,6 +1,5 @@
 """Identities of the closed forms (their printed values are model checks)."""
 import pytest
-
 from runin import analytic
 
 E_STAR_AL = analytic.contact_modulus(70e3, 0.32)

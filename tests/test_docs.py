@@ -5,10 +5,9 @@ No solves: the pages are regenerated in memory from docs/data/ and benchmarks/ (
 """
 import json
 
+import docs_pages
 import pandas as pd
 import pytest
-
-import docs_pages
 from conftest import ROOT
 
 PAGES = ("docs/validation.md", "docs/performance.md")

@@ -3,7 +3,6 @@ import math
 
 import pandas as pd
 import pytest
-
 from runin import analytic
 from runin.models.giwm import model as giwm
 

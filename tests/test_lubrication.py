@@ -2,9 +2,8 @@
 import numpy as np
 import pandas as pd
 import pytest
-
-from runin import lubrication as lub
 from runin import scenario as scn
+from runin.models.lubrication import model as lub
 from runin.resolve import resolve
 
 CASES = ("ch5_lubricated_case1", "ch5_lubricated_case2")

@@ -6,7 +6,6 @@ axisymmetric one. Each row holds its own tolerance or bound; every one must pass
 import numpy as np
 import pandas as pd
 import pytest
-
 from runin import checks
 
 

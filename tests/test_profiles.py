@@ -5,7 +5,6 @@ import copy
 import numpy as np
 import pandas as pd
 import pytest
-
 from conftest import MINIMAL_SCENARIO
 from runin import checks, histories
 from runin import scenario as scn

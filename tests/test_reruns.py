@@ -12,7 +12,6 @@ import sys
 
 import pytest
 import yaml
-
 from conftest import ROOT
 
 #: A static case, a wear loop of two blocks and a closed-form model, at the quick profile.

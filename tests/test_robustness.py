@@ -12,9 +12,8 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
-from hypothesis import assume, given, settings
-
 from conftest import BITWISE, MINIMAL_SCENARIO, QUICK_RUN, ROOT, run_workflow
+from hypothesis import assume, given, settings
 from runin import scenario as scn
 from runin.resolve import resolve
 

@@ -7,7 +7,6 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
-
 from runin import histories
 from runin import scenario as scn
 from runin.resolve import load_resolved, resolve
@@ -84,7 +83,7 @@ def test_force_controlled_rolling_converges_where_the_translated_start_cycles(tm
     half a contact half width (4 elements per half width): the second rolling step's
     translated start (newton.idp) cycles in its active set; the step is solved again
     untranslated, and every step of the pass ends at the prescribed force."""
-    from runin import rolling
+    from runin.models.rolling import solve as rolling
     raw = yaml.safe_load((scn.ROOT / "config" / "scenarios" / "ch3_rolling_smooth.yaml").read_text())
     raw.pop("sweep")
     raw.pop("quick")  # this test's own mesh and step
@@ -106,7 +105,7 @@ def test_force_controlled_rolling_converges_where_the_translated_start_cycles(tm
 def _roll_rough_row(fraction: float, folder) -> tuple[dict, int]:
     """ch3_rolling_rough2d at omega* = 9 on 3 elements per asperity contact, one pass in steps
     of `fraction` contact half widths, in `folder`: the pass's metrics, the steps cut back."""
-    from runin import rolling
+    from runin.models.rolling import solve as rolling
     raw = yaml.safe_load((scn.ROOT / "config" / "scenarios" / "ch3_rolling_rough2d.yaml").read_text())
     raw.pop("sweep")
     raw["load"].update(interference_ratio=9, passes=1)

@@ -1,4 +1,4 @@
-"""A rigid ball rolling over a rough elastic-plastic strip in 3D (runin.rolling, 3D branch;
+"""A rigid ball rolling over a rough elastic-plastic strip in 3D (runin.models.rolling.solve, 3D branch;
 ch3_ball_rough3d), and with slip and wear (ch5_jamari_rolling_sliding): the strip's surface,
 and small real runs through the workflow at the quick profile (ball_rough3d_results): 0.05 N
 and 0.5 N over a 0.08 mm track, two passes; the Jamari ball over 0.06 mm, three revolutions."""
@@ -7,9 +7,9 @@ from dataclasses import replace
 import numpy as np
 import pandas as pd
 import pytest
-
 from conftest import shipped
-from runin import histories, rolling
+from runin import histories
+from runin.models.rolling import solve as rolling
 from runin.resolve import resolve
 
 

@@ -6,8 +6,8 @@ import math
 import numpy as np
 import pandas as pd
 import pytest
-
-from runin import rolling_sliding, wear
+from runin import wear
+from runin.models.rolling_sliding import loop as rolling_sliding
 from runin.resolve import resolve
 
 CASE = "table51"

@@ -6,12 +6,11 @@ import numpy as np
 import pandas as pd
 import pytest
 from conftest import rough_ball
-
 from runin import bem
-from runin import rough_rolling_sliding as rough
 from runin import scenario as scn
-from runin.wear import Compliance
+from runin.models.rough_rolling_sliding import loop as rough
 from runin.resolve import load_resolved, resolve
+from runin.wear import Compliance
 
 CASE = "ch5_rough_artificial"
 

@@ -5,9 +5,8 @@ import numpy as np
 import pandas as pd
 import pytest
 from conftest import rough_pin
-
-from runin import rough_sliding_wear as rough
 from runin import scenario as scn
+from runin.models.rough_sliding_wear import loop as rough
 from runin.resolve import load_resolved, resolve
 
 PINS = ("ch4_rough_pin_artificial", "ch4_rough_pin_real", "rough_pin_half_steps", "rough_pin_fine_summit")

@@ -4,7 +4,6 @@ format, Ra/Rq along and across x checked against SurfaceTopography's own values.
 import numpy as np
 import pytest
 import yaml
-
 from conftest import MINIMAL_SCENARIO, run_workflow
 from runin import roughness as rough
 from runin import scenario as scn

@@ -3,12 +3,11 @@ import copy
 
 import pytest
 import yaml
-
 from conftest import MINIMAL_SCENARIO, ROOT
-from runin import scenario as scn
-from runin.units import to_solver
 from runin import models
+from runin import scenario as scn
 from runin.resolve import dump, resolve
+from runin.units import to_solver
 
 
 def test_units_convert_to_solver_units_once():

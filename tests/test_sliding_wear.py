@@ -4,7 +4,6 @@ import json
 import numpy as np
 import pandas as pd
 import pytest
-
 from runin import wear
 
 PIN = "ch4_pin_hegadekatte"

@@ -7,7 +7,6 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
-
 from runin import analytic, histories
 from runin.resolve import resolve
 
@@ -149,8 +148,8 @@ def test_the_forces_and_the_tangent_from_the_strain_matrices_are_the_assembled_o
     and -checkTangent 1 it also assembles both integrals, and they agree to round-off, on a
     sphere indented to 5 omega_c (hoop strains in axisymmetry, plane strain, P1 tetrahedra in 3D)."""
     from conftest import shipped
-    from runin import static_contact
     from runin.freefem import run as run_freefem
+    from runin.models.static_contact import solve as static_contact
     raw = shipped("val_kogut_etsion", **{"load.interference_ratio": 5, "dimension": dimension,
                                          "mesh.elements_per_contact": 3 if dimension == "3d" else 6})
     raw.pop("sweep")

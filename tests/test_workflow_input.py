@@ -1,6 +1,5 @@
 """Bad input stops the workflow before any job runs, naming scenario and key."""
 import yaml
-
 from conftest import MINIMAL_SCENARIO, run_workflow
 
 

@@ -3,7 +3,7 @@
 # Assumptions: a synthetic Gaussian surface of Ra 1 um (Jamari's specimens span 0.7-2 um,
 # section 2.3.4), correlation length 20 um, seed 1; a 0.3 mm track. The roughness is a strip
 # along the track, max(2 a, 60 um) to each side of the path, in the gap of a flat block
-# (runin.rolling); elements of 5 um (quick: 10 um). Not in the default run: its full
+# (runin.models.rolling.solve); elements of 5 um (quick: 10 um). Not in the default run: its full
 # resolution costs several times the quick profile (docs/performance.md).
 model: rolling_contact
 dimension: 3d

@@ -2,7 +2,7 @@
 # treated as rigid) rolls five passes on a rough mild-steel flat, elastic-perfectly plastic.
 # Assumptions: the load of section 5.4 (2.5 N); a synthetic Gaussian surface of Ra 0.5 um,
 # correlation length 20 um, seed 2, since the measured surface is not available; a 0.3 mm
-# track. The 3D rolling model of ch3_ball_rough3d (runin.rolling); not in the default run.
+# track. The 3D rolling model of ch3_ball_rough3d (runin.models.rolling.solve); not in the default run.
 model: rolling_contact
 dimension: 3d
 geometry:

@@ -5,7 +5,7 @@
 # which wears the pin several times its elastic approach deep (worn-pin asymptote, eq. 2.10).
 # Runs in the sliding wear loop (rules/sliding_wear.smk), which is frictionless: an
 # axisymmetric pin carries no traction in one sliding direction. The friction coefficient
-# acts in the 3D solves of the fresh pin beside it (rule friction_effect, runin.friction).
+# acts in the 3D solves of the fresh pin beside it (rule friction_effect, runin.models.sliding_wear.friction).
 # k_D = 13.5e-9 mm^3/(N m) as printed (section 4.2.2; mm^3 per N and metre of sliding).
 model: sliding_wear
 dimension: axisymmetric

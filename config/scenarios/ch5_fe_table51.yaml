@@ -1,7 +1,7 @@
 # Thesis section 5.3, Fig. 5.11-5.13: the Table 5.1 contact in 3D FE, wear by eq. 5.4 on
 # the streamlines; both bodies elastic through the contact modulus (Hertz p0 = 3.78 GPa).
 # The thesis' rigid-cylinder variant (p0 about 6.0 GPa) is ch5_fe_table51_rigid.
-# Model: scripts/runin/rolling_sliding.py. The contact is frictionless: friction (0.6) is
+# Model: scripts/runin/models/rolling_sliding/loop.py. The contact is frictionless: friction (0.6) is
 # kept as the thesis gives it, but with like materials it does not change the pressure
 # (Dundurs' beta = 0) and Archard's law does not use it.
 # k_D = 1e-5 mm^3/(N m) as printed (Table 5.1).

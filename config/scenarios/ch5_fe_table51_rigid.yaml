@@ -1,6 +1,6 @@
 # Thesis section 5.3: the Table 5.1 contact in 3D FE as the thesis modelled it, with the
 # cylinder rigid: the contact modulus of the ball alone doubles, and the Hertz p0 rises from
-# 3.78 GPa (ch5_fe_table51, both elastic) to 6.00 GPa. Model: scripts/runin/rolling_sliding.py;
+# 3.78 GPa (ch5_fe_table51, both elastic) to 6.00 GPa. Model: scripts/runin/models/rolling_sliding/loop.py;
 # frictionless (friction 0.6 kept as the thesis gives it: against a rigid counterface
 # Dundurs' beta is 0.26, so mu p would shift the pressure a little, which this model leaves
 # out; the friction solves of ch4_pin_hegadekatte, beta = 0.34, show the size of such a

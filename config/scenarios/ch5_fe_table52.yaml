@@ -5,7 +5,7 @@
 # bodies elastic through the contact modulus, as Rodriguez-Tembleque et al.'s BEM takes
 # them; frictionless (like materials: Dundurs' beta = 0, friction leaves the pressure as it
 # is). The boundary-element reference is the Tamaas loop of this workflow (the published
-# BEM curve is not available as numbers). Model: scripts/runin/rolling_sliding.py.
+# BEM curve is not available as numbers). Model: scripts/runin/models/rolling_sliding/loop.py.
 # k_D = 2e-6 mm^3/(N m) as printed (Table 5.2).
 model: rolling_sliding_wear
 dimension: 3d

@@ -1,6 +1,6 @@
 # Thesis section 5.2, Table 5.1, Fig. 5.1-5.7: the global incremental wear model for a
 # ball (R = 4 mm, the worn body 1) rolling with slip on a cylinder (R = 4 mm), both elastic
-# (E* folded from both). Model and its equations: scripts/runin/giwm.py.
+# (E* folded from both). Model and its equations: scripts/runin/models/giwm/model.py.
 # The sweeps of Fig. 5.2-5.7 run as one sweep block: every combination of load, slip and
 # speed is a member (27), and results/ch5_giwm_table51/giwm_sweep.png draws each parameter
 # with the other two at this file's values (the Table 5.1 point: 300 N, 10 %, 800 mm/s).

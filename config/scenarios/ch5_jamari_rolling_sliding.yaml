@@ -5,7 +5,7 @@
 # Gaussian surface of Ra 0.5 um (correlation length 20 um, seed 2) for the missing
 # measurement (Appendix C); sigma_Y = 1.183 GPa as section 3.5.5 assumes. Each of the 40
 # cycles is one rolling pass over a 0.15 mm track (not given), whose every step wears the
-# strip by k_D p slip dx (runin.rolling: the 3D rolling model of ch3_jamari_mild_steel with
+# strip by k_D p slip dx (runin.models.rolling.solve: the 3D rolling model of ch3_jamari_mild_steel with
 # wear); the assumed k_D wears far less than the plastic flattening. Not in the default run.
 model: rolling_sliding_wear
 dimension: 3d

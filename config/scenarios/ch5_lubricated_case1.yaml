@@ -1,6 +1,6 @@
 # Thesis section 5.5, Table 5.3, Fig. 5.24-5.25 (case 1): load-sharing mixed lubrication
 # after Akbarzadeh & Khonsari, on the experiments of Wang et al.; rollers R = 43 mm and 17 mm,
-# 40 N, 0.8 m/s and 1.2 m/s. Model and equations: scripts/runin/lubrication.py.
+# 40 N, 0.8 m/s and 1.2 m/s. Model and equations: scripts/runin/models/lubrication/model.py.
 #
 # Values the thesis leaves out (docs/assumptions.md; their effect on the initial
 # asperity share is written to results/<name>/sensitivity.csv):

@@ -1,6 +1,6 @@
 # Thesis section 5.3, Fig. 5.17-5.21: the Table 5.1 contact at 100 N with spherical
 # asperities (R_as = 50 um, 120 um = 1.7 deg apart circumferentially) on the ball.
-# Model: scripts/runin/rough_rolling_sliding.py (asperities and wear in the gap of the FE
+# Model: scripts/runin/models/rough_rolling_sliding/loop.py (asperities and wear in the gap of the FE
 # compliance, every asperity phase of a revolution solved; Tamaas beside it).
 # Assumptions (not given): a square lattice (120 um across as well, one row on the ball's
 # equator: the thesis' asperities 1-3 on A-A', 4 and 5 beside asperity 1), caps 25 um high

@@ -1,7 +1,7 @@
 """Boundary-element cross-checks of the wear loops, with Tamaas: rolling-sliding (smooth and
 rough ball) and the rough pin.
 
-The same contact and wear law as runin.rolling_sliding, solved by someone else's code:
+The same contact and wear law as runin.models.rolling_sliding.loop, solved by someone else's code:
 Tamaas (Frerot, Anciaux & Molinari, J. Open Source Softw. 5, 2020; tamaas on PyPI), whose
 PolonskyKeerRey solver (Polonsky & Keer, Wear 231, 1999) finds the frictionless contact
 pressure of an elastic half-space of modulus E* under a rigid surface on a regular grid,
@@ -28,7 +28,7 @@ import math
 import numpy as np
 import pandas as pd
 
-from .rolling_sliding import block_edges, control_of, motion_of
+from .models.rolling_sliding.loop import block_edges, control_of, motion_of
 
 
 def run(force: float, radius_x: float, radius_y: float, E_star: float, semi_axes: tuple[float, float],
@@ -88,13 +88,13 @@ def _half_length(coords: np.ndarray, p: np.ndarray) -> float:
 
 
 def rough_model(case: dict, derived: dict, domain_factor: float = 4.0):
-    """The rough ball's loop (runin.rough_rolling_sliding.Loop) on Tamaas' periodic
+    """The rough ball's loop (runin.models.rough_rolling_sliding.loop.Loop) on Tamaas' periodic
     half-space grid of the FE grid's spacing, `domain_factor` Hertz semi-axes either side of
     the centre in whole pitches (the lattice stays periodic across the domain's edges), and
     its contact solver. A periodic half-space has no absolute approach: the solver's is NaN."""
     import tamaas as tm
 
-    from . import rough_rolling_sliding as rough
+    from .models.rough_rolling_sliding import loop as rough
 
     tm.set_log_level(tm.LogLevel.error)
     h, pitch = case["mesh"]["contact_size"], case["roughness"]["pitch"]
@@ -118,11 +118,11 @@ def rough_model(case: dict, derived: dict, domain_factor: float = 4.0):
 
 
 def rough_run(case: dict, derived: dict):
-    """The rough ball's wear loop (runin.rough_rolling_sliding) on Tamaas (rough_model): the
+    """The rough ball's wear loop (runin.models.rough_rolling_sliding.loop) on Tamaas (rough_model): the
     same lattice, phases, wear law and increment bounds as the FE loop, interference_um NaN.
     Returns the history, the asperity rows and the phase-0 pressure maps (x_mm, y_mm >= 0,
     p_MPa) at the block ends."""
-    from . import rough_rolling_sliding as rough
+    from .models.rough_rolling_sliding import loop as rough
 
     loop, solve = rough_model(case, derived)
     nodes, upper = loop.nodes, loop.nodes.y >= 0.0
@@ -157,7 +157,7 @@ def _by_blocks(edges: list, block, pressure_map):
 
 
 def rough_pin_model(case: dict, derived: dict, pad: int = 1):
-    """The rough pin's loop (runin.rough_sliding_wear.Loop) on a grid over the FE grid's
+    """The rough pin's loop (runin.models.rough_sliding_wear.loop.Loop) on a grid over the FE grid's
     extent at the full profile's spacing, whatever the profile (caps: pitch / 20 or finer;
     a random tip: its samples, correlation_length / 8), and a contact solver on Tamaas'
     periodic half-space of modulus E* over 2 `pad` times the grid's extent each way (the
@@ -166,8 +166,8 @@ def rough_pin_model(case: dict, derived: dict, pad: int = 1):
     approach: the solver's is NaN."""
     import tamaas as tm
 
-    from . import rough_sliding_wear as rough
-    from .rough_rolling_sliding import Phase
+    from .models.rough_rolling_sliding.loop import Phase
+    from .models.rough_sliding_wear import loop as rough
 
     tm.set_log_level(tm.LogLevel.error)
     spec, mesh = case["roughness"], case["mesh"]
@@ -199,12 +199,12 @@ def rough_pin_model(case: dict, derived: dict, pad: int = 1):
 
 
 def rough_pin_run(case: dict, derived: dict):
-    """The rough pin's wear loop (runin.rough_sliding_wear.run) on Tamaas (rough_pin_model):
+    """The rough pin's wear loop (runin.models.rough_sliding_wear.loop.run) on Tamaas (rough_pin_model):
     the same tip, wear law, increment bounds and blocks as the FE loop, interference_um NaN.
     Returns the history, the asperity rows and the pressure maps (sliding_distance_m, x_mm,
     y_mm, p_MPa) at the fresh pin and every block end."""
-    from . import rough_sliding_wear as rough
-    from .sliding_wear import block_edges as distances
+    from .models.rough_sliding_wear import loop as rough
+    from .models.sliding_wear.loop import block_edges as distances
 
     loop, solve = rough_pin_model(case, derived)
     carried = {"worn": np.zeros(loop.grid.size ** 2), "state": rough.initial_state(derived)}

@@ -16,8 +16,8 @@ import pandas as pd
 
 from . import analytic
 from .models.giwm import model as giwm
-from .validation import HERTZ, bound, comparison
 from .resolve import resolve
+from .validation import HERTZ, bound, comparison
 
 JOHNSON = "Johnson, Contact Mechanics (1985), section 9.4: frictionless line rolling"
 E_AL, NU_AL = 70e3, 0.32  # the thesis' aluminium [MPa]
@@ -108,8 +108,8 @@ def lubrication_model(workdir: Path | None = None) -> list[dict]:
     smooth, thick-film and dry limits."""
     from scipy.integrate import quad
 
-    from . import lubrication as lub
     from . import scenario as scn
+    from .models.lubrication import model as lub
 
     scenarios = scn.load_scenario_files(scn.ROOT / "config" / "scenarios")
     rows = []
@@ -181,7 +181,8 @@ def roughness_parameters(workdir: Path | None = None) -> list[dict]:
 def solved_history(name: str, raw: dict, workdir: Path, profile: str = "quick"):
     """(case, derived, history) of a static scenario solved in `workdir` under its own
     control (force or interference) and peak."""
-    from . import histories, static_contact
+    from . import histories
+    from .models.static_contact import solve as static_contact
 
     case, derived = resolve(name, raw, profile)
     control, peak = static_contact.peak_load(case)
@@ -198,7 +199,16 @@ def compression(workdir: Path, table, strains, tail: float = 0.0) -> pd.DataFram
     (E 200 GPa, nu 0.3, yield curve `table` [plastic strain, MPa] with slope `tail` beyond it)."""
     from . import freefem
     from .meshing import BodyMeshSpec, build_body_mesh
-    from .solver_io import ContactOptions, Control, Counterface, Mirror, Step, Support, write_hardening, write_program
+    from .solver_io import (
+        ContactOptions,
+        Control,
+        Counterface,
+        Mirror,
+        Step,
+        Support,
+        write_hardening,
+        write_program,
+    )
 
     workdir.mkdir(parents=True, exist_ok=True)
     spec = BodyMeshSpec(x_min=0.0, x_max=1.0, depth=1.0, zone=(0.0, 1.0), h_contact=0.25, h_far=0.25,
@@ -256,7 +266,7 @@ def johnson_case(p0_to_k: float) -> dict:
 
 def rolled_passes(workdir: Path, p0_to_k: float) -> pd.DataFrame:
     """Per-pass metrics of johnson_case(p0_to_k) (rolling.collect's 'passes')."""
-    from . import rolling
+    from .models.rolling import solve as rolling
 
     case, derived = resolve("johnson", johnson_case(p0_to_k), "quick")
     rolling.solve(case, derived, workdir, workdir / "freefem.log")

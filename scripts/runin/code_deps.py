@@ -87,7 +87,7 @@ def _closure(entry: Path) -> frozenset[Path]:
 
 def code_of(*entries: str) -> list[str]:
     """Files (as strings) that the job scripts or runin modules `entries` run: scripts as
-    paths relative to the repository root ("scripts/solve_static.py"), modules dotted
+    paths relative to the repository root ("scripts/runin/models/static_contact/jobs/solve.py"), modules dotted
     ("runin.resolve")."""
     files = set()
     for entry in entries:

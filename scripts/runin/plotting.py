@@ -3,10 +3,9 @@ history grid, pressure maps and worn profiles of the 3D wear loops. Each model's
 live in its package (runin.models.<model>.plots), drawn from the CSVs only."""
 from __future__ import annotations
 
+import matplotlib
 import numpy as np
 import pandas as pd
-
-import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402

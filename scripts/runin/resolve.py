@@ -20,8 +20,17 @@ import numpy as np
 import yaml
 
 from . import models, provenance
-from .scenario import (PROFILE_KEYS, PROFILES, ScenarioError, check_roughness, get, put, quantity_kinds,
-                       read_profile, validate)
+from .scenario import (
+    PROFILE_KEYS,
+    PROFILES,
+    ScenarioError,
+    check_roughness,
+    get,
+    put,
+    quantity_kinds,
+    read_profile,
+    validate,
+)
 from .units import SOLVER_UNITS
 
 _LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)

@@ -3,7 +3,14 @@ cylinder (giwm_rolling_sliding)."""
 from __future__ import annotations
 
 from ... import analytic
-from ...scenario import PROFILES, ScenarioError, contact_modulus, required, slip_ratio, wear_rate
+from ...scenario import (
+    PROFILES,
+    ScenarioError,
+    contact_modulus,
+    required,
+    slip_ratio,
+    wear_rate,
+)
 
 
 def defaults(name: str, case: dict, profile: str) -> dict:

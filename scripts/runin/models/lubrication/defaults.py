@@ -6,6 +6,7 @@ import math
 from ... import analytic
 from ...scenario import PROFILES, ScenarioError, contact_modulus, required, wear_rate
 
+
 def defaults(name: str, case: dict, profile: str) -> dict:
     """Defaults of a lubricated_running_in scenario (two rollers); returns the derived values."""
     if case["geometry"]["kind"] != "two_rollers":

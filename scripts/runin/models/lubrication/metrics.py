@@ -1,7 +1,6 @@
 """summary.json metrics of lubricated running-in: load shares, film, Ra and the running-in end."""
 from __future__ import annotations
 
-
 import pandas as pd
 
 from ...summary import first_steady

@@ -1,7 +1,6 @@
 """Plots of lubricated running-in: the load shares and the EHL film."""
 from __future__ import annotations
 
-
 import numpy as np
 import pandas as pd
 

@@ -61,10 +61,10 @@ def track_length(name: str, case: dict, half_width: float, example: str) -> floa
 
 def ball_defaults(name: str, case: dict, profile: str) -> dict:
     """Defaults of a rigid ball rolling over a smooth or rough elastic-plastic block in 3D
-    (runin.rolling): the ball's Hertz contact (radius a), a whole block with a gridded fine
+    (runin.models.rolling.solve): the ball's Hertz contact (radius a), a whole block with a gridded fine
     zone over the track and the rough strip beside it, and the rolling step. A rough block
     carries a synthetic Gaussian surface, drawn at correlation_length / 8 over the strip
-    (runin.rolling.strip_map): elements of two samples (quick: four), a strip of half width
+    (runin.models.rolling.solve.strip_map): elements of two samples (quick: four), a strip of half width
     max(2 a, 3 correlation lengths), a zone 4 elements deep graded at 0.3. Smooth: the
     static contact's elements per contact over 1.5 a. The block reaches 20 a (at least 4
     strip half widths) beyond the zone on every side, as deep. Rolling step:
@@ -159,7 +159,7 @@ def rough_block_defaults(name: str, case: dict, derived: dict, sized: dict) -> N
 
 def worn_flat_defaults(name: str, case: dict, profile: str) -> dict:
     """Defaults of a rigid ball rolling with slip over a rough elastic-plastic flat, the worn
-    body (ch5_jamari_rolling_sliding; runin.rolling with wear): each revolution is one pass
+    body (ch5_jamari_rolling_sliding; runin.models.rolling.solve with wear): each revolution is one pass
     over the track (load.passes = motion.revolutions), and every rolling step wears the
     strip by Archard's law over the step's sliding distance, dh = k_D p slip dx (eq. 5.3:
     the flat's points slide slip dx while the contact moves dx over them); otherwise the

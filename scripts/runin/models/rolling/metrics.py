@@ -4,8 +4,6 @@ from __future__ import annotations
 import math
 
 
-
-
 def rolling_metrics(case: dict, derived: dict, per_pass: dict, ratio: float = 0.05) -> dict:
     """Per-pass results of a rolling run and the running-in verdicts, side by side: the first
     pass whose plastic strain increment, or whose residual profile change (rms, middle half

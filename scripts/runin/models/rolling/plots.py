@@ -1,13 +1,12 @@
 """Plots of a rolling contact: residual profiles and plastic strain per pass."""
 from __future__ import annotations
 
-
 import numpy as np
 import pandas as pd
-
 from matplotlib.ticker import MaxNLocator
+
 from ...plotting import plt, save
-from ...rolling import shown_passes
+from ..rolling.solve import shown_passes
 
 
 def _strip_panels(fig, change_ax, across_ax, residual: pd.DataFrame) -> None:

@@ -4,5 +4,5 @@ boundary-element loop."""
 from .defaults import defaults  # noqa: F401  (the face the registry calls)
 
 #: The module whose solve_block(case, derived, k, previous, out, log) runs one wear block.
-BLOCK_MODULE = "runin.rolling_sliding"
+BLOCK_MODULE = "runin.models.rolling_sliding.loop"
 PLOTS = {"rolling_sliding_wear": ["wear", "pressure_maps", "worn_profiles"]}

@@ -1,18 +1,27 @@
 """Defaults of a rolling_sliding_wear scenario: an elastic ball or ellipsoid on a cylinder,
-smooth (runin.rolling_sliding) or with artificial asperities (runin.rough_rolling_sliding)."""
+smooth (runin.models.rolling_sliding.loop) or with artificial asperities (runin.models.rough_rolling_sliding.loop)."""
 from __future__ import annotations
 
 from ... import analytic
-from ...scenario import (PROFILES, ScenarioError, contact_modulus, get, is_rough, required, slip_ratio,
-                         smooth_elastic_only)
+from ...scenario import (
+    PROFILES,
+    ScenarioError,
+    contact_modulus,
+    get,
+    is_rough,
+    required,
+    slip_ratio,
+    smooth_elastic_only,
+)
+
 
 def defaults(name: str, case: dict, profile: str) -> dict:
     """Defaults of a rolling_sliding_wear scenario (an elastic ball or ellipsoid, the worn
     body, on a cylinder, in 3D with the equivalent modulus): the Hertz contact of the gap's
     principal radii, a quarter block about 30 lateral semi-axes wide with a gridded fine zone
     (elements per contact along the short semi-axis a_x), the blocks and the increment
-    control of the wear loop (runin.rolling_sliding). With artificial asperities
-    (runin.rough_rolling_sliding): a half block 30 Hertz semi-axes wide, its zone's grid
+    control of the wear loop (runin.models.rolling_sliding.loop). With artificial asperities
+    (runin.models.rough_rolling_sliding.loop): a half block 30 Hertz semi-axes wide, its zone's grid
     elements_per_pitch spacings per asperity pitch."""
     geometry = case["geometry"]
     kinds = {"ball_on_cylinder", "ellipsoid_on_cylinder"}
@@ -77,7 +86,7 @@ def defaults(name: str, case: dict, profile: str) -> dict:
             "hertz_semi_axis_y": hz.semi_axis_y, "hertz_max_pressure": hz.max_pressure, "hertz_approach": hz.approach,
             "slip": slip}
 def spherical_asperities_only(name: str, case: dict) -> None:
-    """The rough rolling-sliding loop (runin.rough_rolling_sliding): an elastic ball with
+    """The rough rolling-sliding loop (runin.models.rough_rolling_sliding.loop): an elastic ball with
     spherical artificial asperities."""
     spec = case["roughness"]
     if spec.get("kind") != "artificial" or spec.get("shape", "spherical") != "spherical":

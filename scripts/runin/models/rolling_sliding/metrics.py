@@ -1,7 +1,6 @@
 """summary.json metrics of a smooth ball's rolling-sliding wear, with the boundary-element cross-check."""
 from __future__ import annotations
 
-
 import pandas as pd
 
 from ...summary import binned_first_steady, relative

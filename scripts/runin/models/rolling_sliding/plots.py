@@ -1,7 +1,6 @@
 """Plots of a smooth ball's rolling-sliding wear."""
 from __future__ import annotations
 
-
 import pandas as pd
 
 from ...plotting import plt, save

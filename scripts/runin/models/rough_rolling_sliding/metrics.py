@@ -1,11 +1,10 @@
 """summary.json metrics of a rough ball's rolling-sliding wear: per asperity, against the boundary-element loop."""
 from __future__ import annotations
 
-
 import pandas as pd
 
 from ...summary import binned_first_steady, relative
-from ...rough_rolling_sliding import summit_hertz
+from ..rough_rolling_sliding.loop import summit_hertz
 
 
 def rough_rolling_sliding_metrics(case: dict, derived: dict, history: pd.DataFrame, asperities: pd.DataFrame,

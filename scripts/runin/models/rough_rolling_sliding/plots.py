@@ -1,7 +1,6 @@
 """Plots of a rough ball's rolling-sliding wear: histories, asperities, worn summits."""
 from __future__ import annotations
 
-
 import numpy as np
 import pandas as pd
 

@@ -1,4 +1,4 @@
-"""Defaults of a rough pin sliding in 3D (runin.rough_sliding_wear)."""
+"""Defaults of a rough pin sliding in 3D (runin.models.rough_sliding_wear.loop)."""
 from __future__ import annotations
 
 import math
@@ -6,8 +6,9 @@ import math
 from ... import analytic
 from ...scenario import PROFILES, ScenarioError, contact_modulus, required, wear_rate
 
+
 def defaults(name: str, case: dict, profile: str) -> dict:
-    """Defaults of a rough pin in 3D (runin.rough_sliding_wear): an elastic pin with
+    """Defaults of a rough pin in 3D (runin.models.rough_sliding_wear.loop): an elastic pin with
     artificial caps or a synthetic surface on its tip, sliding on a flat of like material.
     The contact grid's spacing resolves the roughness (artificial: pitch / elements_per_pitch
     (20, quick 10); synthetic: correlation_length / 8, quick / 4), and the grid spans

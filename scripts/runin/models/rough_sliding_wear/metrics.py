@@ -7,13 +7,13 @@ import numpy as np
 import pandas as pd
 
 from ...summary import binned_first_steady, relative
-from ... import rough_sliding_wear
+from ..rough_sliding_wear import loop as rough_sliding_wear
 
 
 def rough_sliding_metrics(case: dict, derived: dict, history: pd.DataFrame, asperities: pd.DataFrame,
                           blocks: list[dict], bem_history: pd.DataFrame, bem_asperities: pd.DataFrame,
                           threshold_per_m: float = 0.01) -> dict:
-    """Final state of the rough pin's wear loop (runin.rough_sliding_wear), the asperities in
+    """Final state of the rough pin's wear loop (runin.models.rough_sliding_wear.loop), the asperities in
     the order they entered the contact (sliding distance of entry, force and mean pressure at
     entry and at the end, wear depth; and where Tamaas' loop entered them), the fresh summit
     at the apex against Hertz where it carries the load alone (rough_sliding_wear.summit_hertz,

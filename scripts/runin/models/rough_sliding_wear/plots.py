@@ -1,7 +1,6 @@
 """Plots of a rough pin's sliding wear: histories, asperities, worn profiles."""
 from __future__ import annotations
 
-
 import numpy as np
 import pandas as pd
 

@@ -3,7 +3,7 @@ increments on the surface compliance, remeshing the worn pin between blocks."""
 from .defaults import defaults  # noqa: F401  (the face the registry calls)
 
 #: The module whose solve_block(case, derived, k, previous, out, log) runs one wear block.
-BLOCK_MODULE = "runin.sliding_wear"
+BLOCK_MODULE = "runin.models.sliding_wear.loop"
 PLOTS = {"sliding_wear": ["wear", "pressure_distributions"]}
 
 

@@ -1,8 +1,15 @@
 """Defaults of a smooth sliding_wear scenario (an elastic axisymmetric pin on a flat)."""
 from __future__ import annotations
 
-from ...scenario import PROFILES, ScenarioError, required, smooth_elastic_only, wear_rate
+from ...scenario import (
+    PROFILES,
+    ScenarioError,
+    required,
+    smooth_elastic_only,
+    wear_rate,
+)
 from ..static_contact.defaults import static_defaults
+
 
 def defaults(name: str, case: dict, profile: str) -> dict:
     """Defaults of a sliding_wear scenario (an elastic axisymmetric pin on a flat): those of its

@@ -46,7 +46,7 @@ def wear_metrics(case: dict, derived: dict, history: pd.DataFrame, remesh: pd.Da
         "mesh_min_quality": float(history["mesh_min_quality"].min()),
         "increments": int(len(history) - 1), "blocks": int(history["block"].max()),
         "specific_wear_rate_mm3_per_N_m": 1e3 * case["wear"]["specific_wear_rate"],
-        # friction: the 3D solves of the fresh pin with and without it (runin.friction); the
+        # friction: the 3D solves of the fresh pin with and without it (runin.models.sliding_wear.friction); the
         # axisymmetric wear loop itself stays frictionless
         "friction": friction_effect,
         "running_in": verdicts, "running_in_criterion": "mean_pressure_change",

@@ -1,7 +1,6 @@
 """Plots of a smooth pin's sliding wear: histories, pressure distributions, the friction traction's effect."""
 from __future__ import annotations
 
-
 import numpy as np
 import pandas as pd
 

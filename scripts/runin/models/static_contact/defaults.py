@@ -6,7 +6,14 @@ from __future__ import annotations
 import math
 
 from ... import analytic
-from ...scenario import PROFILES, ScenarioError, contact_modulus, hardening_table, is_rough
+from ...scenario import (
+    PROFILES,
+    ScenarioError,
+    contact_modulus,
+    hardening_table,
+    is_rough,
+)
+
 
 def defaults(name: str, case: dict, profile: str) -> dict:
     """Defaults of a static_contact scenario; returns the derived analytic values (solver units)."""

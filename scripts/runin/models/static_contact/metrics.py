@@ -1,7 +1,6 @@
 """summary.json metrics of a static contact scenario: the final cycle's pressure, width, stress and residual depth against Hertz, Green and Kogut-Etsion."""
 from __future__ import annotations
 
-
 import pandas as pd
 
 from ...histories import force_column, peak_rows, residual_rows, size_column

@@ -1,13 +1,12 @@
 """Plots of a static contact scenario: pressure, load steps, profiles, stress below the centre, the mesh study and a sweep's force against interference."""
 from __future__ import annotations
 
-
 import numpy as np
 import pandas as pd
 
-from ...plotting import finish, plt, save
-from ...histories import force_column, peak_rows, residual_rows, size_column
 from ...analytic import kogut_etsion_force_ratio
+from ...histories import force_column, peak_rows, residual_rows, size_column
+from ...plotting import finish, plt, save
 
 
 def pressure(path, pressure: pd.DataFrame, history: pd.DataFrame, derived: dict, title: str) -> None:

@@ -4,7 +4,6 @@ import json
 import pandas as pd
 from runin.models.giwm import plots
 
-
 summaries = [json.loads(open(p).read()) for p in snakemake.input.summaries]
 histories = [pd.read_csv(p) for p in snakemake.input.histories]
 table = pd.DataFrame([{"scenario": s["scenario"], **{k: v for k, v in s["metrics"].items()

@@ -2,7 +2,8 @@
 import json
 from pathlib import Path
 
-from runin import ehl, provenance
+from runin import provenance
+from runin.models.lubrication import ehl
 from runin.resolve import load_resolved
 
 name, case, derived = load_resolved(snakemake.input.resolved)

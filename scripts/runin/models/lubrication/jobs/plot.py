@@ -4,7 +4,6 @@ import json
 import pandas as pd
 from runin.models.lubrication import plots
 
-
 summary = json.loads(open(snakemake.input.summary).read())
 title = f"{summary['scenario']}: load-sharing model"
 plots.load_sharing(snakemake.output.shares, pd.read_csv(snakemake.input.history), summary, title)

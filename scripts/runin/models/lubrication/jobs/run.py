@@ -2,9 +2,10 @@
 import json
 from pathlib import Path
 
-from runin import lubrication, provenance, summary
-from runin.resolve import load_resolved
+from runin import provenance, summary
+from runin.models.lubrication import model as lubrication
 from runin.models.lubrication.metrics import lubricated_metrics
+from runin.resolve import load_resolved
 
 name, case, derived = load_resolved(snakemake.input.resolved)
 history = lubrication.history(case, derived)

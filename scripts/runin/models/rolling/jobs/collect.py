@@ -3,9 +3,10 @@ import json
 import shutil
 from pathlib import Path
 
-from runin import provenance, rolling, summary
-from runin.resolve import load_resolved
+from runin import provenance, summary
+from runin.models.rolling import solve as rolling
 from runin.models.rolling.metrics import rolling_metrics
+from runin.resolve import load_resolved
 
 name, case, derived = load_resolved(snakemake.input.resolved)
 history, profiles, per_pass = rolling.collect(case, derived, Path(snakemake.input.run))

@@ -4,7 +4,6 @@ import json
 import pandas as pd
 from runin.models.rolling import plots
 
-
 summary = json.loads(open(snakemake.input.summary).read())
 plots.rolling(snakemake.output.plot, pd.read_csv(snakemake.input.profiles), summary,
               f"{summary['scenario']}: rolling, {len(summary['metrics']['passes'])} passes")

@@ -2,7 +2,8 @@
 import json
 from pathlib import Path
 
-from runin import provenance, rolling
+from runin import provenance
+from runin.models.rolling import solve as rolling
 from runin.resolve import load_resolved
 
 name, case, derived = load_resolved(snakemake.input.resolved)

@@ -5,10 +5,10 @@ import shutil
 from pathlib import Path
 
 import pandas as pd
-
-from runin import provenance, rolling_sliding, summary
-from runin.resolve import load_resolved
+from runin import provenance, summary
+from runin.models.rolling_sliding import loop as rolling_sliding
 from runin.models.rolling_sliding.metrics import rolling_sliding_metrics
+from runin.resolve import load_resolved
 
 name, case, derived = load_resolved(snakemake.input.resolved)
 blocks = [Path(p).parent for p in snakemake.input.blocks]

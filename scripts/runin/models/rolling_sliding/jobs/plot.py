@@ -2,9 +2,8 @@
 import json
 
 import pandas as pd
-from runin.models.rolling_sliding import plots
 from runin import plotting
-
+from runin.models.rolling_sliding import plots
 
 summary = json.loads(open(snakemake.input.summary).read())
 title = f"{summary['scenario']}: 3D FE rolling-sliding wear"

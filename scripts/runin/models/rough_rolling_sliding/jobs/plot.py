@@ -2,10 +2,9 @@
 import json
 
 import pandas as pd
-
-from runin.resolve import load_resolved
-from runin.models.rough_rolling_sliding import plots
 from runin import plotting
+from runin.models.rough_rolling_sliding import plots
+from runin.resolve import load_resolved
 
 summary = json.loads(open(snakemake.input.summary).read())
 title = f"{summary['scenario']}: rolling-sliding wear of a rough ball"

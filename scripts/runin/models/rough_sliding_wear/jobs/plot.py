@@ -2,9 +2,8 @@
 import json
 
 import pandas as pd
-from runin.models.rough_sliding_wear import plots
 from runin import plotting
-
+from runin.models.rough_sliding_wear import plots
 
 summary = json.loads(open(snakemake.input.summary).read())
 title = f"{summary['scenario']}: sliding wear of a rough pin"

@@ -2,9 +2,10 @@
 import json
 from pathlib import Path
 
-from runin import provenance, sliding_wear, summary
-from runin.resolve import load_resolved
+from runin import provenance, summary
+from runin.models.sliding_wear import loop as sliding_wear
 from runin.models.sliding_wear.metrics import wear_metrics
+from runin.resolve import load_resolved
 
 name, case, derived = load_resolved(snakemake.input.resolved)
 blocks = [Path(p).parent for p in snakemake.input.blocks]

@@ -3,7 +3,8 @@
 import json
 from pathlib import Path
 
-from runin import friction, provenance
+from runin import provenance
+from runin.models.sliding_wear import friction
 from runin.resolve import load_resolved
 
 name, case, derived = load_resolved(snakemake.input.resolved)

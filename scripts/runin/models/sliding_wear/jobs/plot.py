@@ -2,9 +2,8 @@
 import json
 
 import pandas as pd
-
-from runin.resolve import load_resolved
 from runin.models.sliding_wear import plots
+from runin.resolve import load_resolved
 
 summary = json.loads(open(snakemake.input.summary).read())
 history = pd.read_csv(snakemake.input.history)

@@ -5,8 +5,8 @@ from pathlib import Path
 
 from runin import histories, provenance, summary
 from runin.histories import residual_rows
-from runin.resolve import load_resolved
 from runin.models.static_contact.metrics import static_metrics
+from runin.resolve import load_resolved
 
 name, case, derived = load_resolved(snakemake.input.resolved)
 runs = [Path(p) for p in snakemake.input.runs]

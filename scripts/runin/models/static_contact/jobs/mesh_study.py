@@ -3,10 +3,9 @@ import json
 from pathlib import Path
 
 import pandas as pd
-
 from runin import histories
-from runin.resolve import load_resolved
 from runin.models.static_contact import plots
+from runin.resolve import load_resolved
 
 name, case, derived = load_resolved(snakemake.input.resolved)
 size_col = histories.size_column(case["dimension"])

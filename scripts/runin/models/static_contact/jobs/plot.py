@@ -1,9 +1,8 @@
 """Snakemake job: plots of a static contact scenario."""
 import pandas as pd
-
 from runin import histories
-from runin.resolve import load_resolved
 from runin.models.static_contact import plots
+from runin.resolve import load_resolved
 
 name, case, derived = load_resolved(snakemake.input.resolved)
 history = pd.read_csv(snakemake.input.history)

@@ -6,7 +6,8 @@ primary run's peak; study: the primary program at element size number `level` of
 import json
 from pathlib import Path
 
-from runin import provenance, static_contact
+from runin import provenance
+from runin.models.static_contact import solve as static_contact
 from runin.resolve import load_resolved
 
 name, case, derived = load_resolved(snakemake.input[0])

@@ -47,12 +47,12 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .analytic import crossed_radii
-from .freefem import run as run_freefem
-from .histories import contact_edge, read_info
-from .meshing import BlockMeshSpec, build_block_mesh
-from .solver_io import Body, ComplianceOptions, Counterface, Mirror, write_table
-from .wear import Compliance, chained_rows, contact_solve, nodal_pressure
+from ...analytic import crossed_radii
+from ...freefem import run as run_freefem
+from ...histories import contact_edge, read_info
+from ...meshing import BlockMeshSpec, build_block_mesh
+from ...solver_io import Body, ComplianceOptions, Counterface, Mirror, write_table
+from ...wear import Compliance, chained_rows, contact_solve, nodal_pressure
 
 
 def radii(case: dict) -> tuple[float, float]:
@@ -312,7 +312,7 @@ def collect(case: dict, derived: dict, blocks: list[Path], bem_history: pd.DataF
     revolutions, x_mm, y_mm, p_MPa), profiles (the worn ball across the rolling direction at
     the same states) and remesh (pressure change at each block start against the previous
     block end)."""
-    from .models.giwm import model as giwm
+    from ..giwm import model as giwm
 
     R, F = case["geometry"]["radius"], case["load"]["normal_force"]
     R_y = radii(case)[1]

@@ -12,9 +12,9 @@ from pathlib import Path
 
 import pandas as pd
 
-from . import freefem
-from .lubrication import model_of
-from .solver_io import EhlOptions
+from ... import freefem
+from ...solver_io import EhlOptions
+from ..lubrication.model import model_of
 
 
 def options(case: dict, contact, out: Path) -> EhlOptions:

@@ -1,6 +1,6 @@
 """Rolling-sliding wear of a rough ball on asperity level (thesis section 5.3, Fig. 5.17-5.21).
 
-The ball of runin.rolling_sliding carries spherical asperities on a square lattice of pitch
+The ball of runin.models.rolling_sliding.loop carries spherical asperities on a square lattice of pitch
 lambda (roughness.asperity_heights), one row on its equator y = 0. The asperities rotate
 through the contact: at rolling distance s the lattice has moved by s, so the contact is
 the same after every pitch, and the phase sigma = s mod lambda sets it. On the contact grid
@@ -22,7 +22,7 @@ of one row as alike: its asperities 1-3.)
 Contact: the asperities and the wear enter the gap, g = x^2 / (2 R_x) + y^2 / (2 R_y)
 - z(xi, y) + w(xi, y), on the flat body of the FE compliance (first order in the
 asperities' slopes, as in the boundary-element cross-check): the FE block is that of
-runin.rolling_sliding, a half block (mirrored at y = 0) since the phases break the
+runin.models.rolling_sliding.loop, a half block (mirrored at y = 0) since the phases break the
 symmetry in x. The same loop runs on Tamaas' half-space (runin.bem.rough_run).
 
 Increments of whole revolutions: dn = min(c / rho, cap delta_0 / dh_max, f N), with rho =
@@ -43,13 +43,26 @@ from typing import Callable
 import numpy as np
 import pandas as pd
 
-from .analytic import hertz_elliptic
-from .freefem import run as run_freefem
-from .meshing import BlockMeshSpec, build_block_mesh
-from .rolling_sliding import block_edges, control_of, fe_options, motion_of, radii, write_block
-from .roughness import asperity_heights
-from .solver_io import Body, Mirror, write_height_map
-from .wear import Compliance, asperity_block_tables, chained_rows, contact_solve, nodal_pressure
+from ...analytic import hertz_elliptic
+from ...freefem import run as run_freefem
+from ...meshing import BlockMeshSpec, build_block_mesh
+from ...roughness import asperity_heights
+from ...solver_io import Body, Mirror, write_height_map
+from ...wear import (
+    Compliance,
+    asperity_block_tables,
+    chained_rows,
+    contact_solve,
+    nodal_pressure,
+)
+from ..rolling_sliding.loop import (
+    block_edges,
+    control_of,
+    fe_options,
+    motion_of,
+    radii,
+    write_block,
+)
 
 #: The thesis' asperity numbers (Fig. 5.18-5.21): lattice site (i along x, j along y).
 THESIS_NUMBERS = {(0, 0): 1, (-1, 0): 2, (1, 0): 3, (0, 1): 4, (0, -1): 5}

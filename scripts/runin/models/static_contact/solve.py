@@ -12,10 +12,20 @@ from pathlib import Path
 
 import numpy as np
 
-from .freefem import run as run_freefem
-from .meshing import BlockMeshSpec, BodyMeshSpec, build_block_mesh, build_body_mesh
-from .solver_io import (Axi, Body, ContactOptions, Control, Counterface, Mirror, Step, write_hardening, write_program,
-                        write_table)
+from ...freefem import run as run_freefem
+from ...meshing import BlockMeshSpec, BodyMeshSpec, build_block_mesh, build_body_mesh
+from ...solver_io import (
+    Axi,
+    Body,
+    ContactOptions,
+    Control,
+    Counterface,
+    Mirror,
+    Step,
+    write_hardening,
+    write_program,
+    write_table,
+)
 
 
 def body_profile(case: dict, derived: dict):

@@ -1,6 +1,6 @@
 """Sliding wear of a rough pin on asperity level (thesis section 4.3, Fig. 4.11-4.27).
 
-The elastic pin of runin.sliding_wear carries a roughness on its tip: spherical caps on a
+The elastic pin of runin.models.sliding_wear.loop carries a roughness on its tip: spherical caps on a
 square lattice with a summit at the apex (Table 4.1) or a synthetic random surface (the
 measured-like pin of section 4.3.2). It slides on a flat of like material, and only the pin
 wears. Every point of the pin stays in the contact while the disc slides under it, so
@@ -42,15 +42,15 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .analytic import hertz_point
-from .freefem import run as run_freefem
-from .meshing import BlockMeshSpec, build_block_mesh
-from .rolling_sliding import fe_options, write_block
-from .roughness import Surface, asperity_heights, gaussian, summit_labels
-from .sliding_wear import block_edges
-from .solver_io import Body, Mirror, write_height_map
-from .rough_rolling_sliding import Solver, fe_solver
-from .wear import Compliance, asperity_block_tables, chained_rows
+from ...analytic import hertz_point
+from ...freefem import run as run_freefem
+from ...meshing import BlockMeshSpec, build_block_mesh
+from ...roughness import Surface, asperity_heights, gaussian, summit_labels
+from ...solver_io import Body, Mirror, write_height_map
+from ...wear import Compliance, asperity_block_tables, chained_rows
+from ..rolling_sliding.loop import fe_options, write_block
+from ..rough_rolling_sliding.loop import Solver, fe_solver
+from ..sliding_wear.loop import block_edges
 
 
 @dataclass(frozen=True)

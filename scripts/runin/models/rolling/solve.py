@@ -24,13 +24,13 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .freefem import run as run_freefem
-from .histories import force_column, read_info, read_surface, read_surface_3d
-from .meshing import BlockMeshSpec, BodyMeshSpec, build_block_mesh, build_body_mesh
-from .roughness import Surface, gaussian, summit_labels
-from .scenario import is_rough
-from .solver_io import Body, Control, Mirror, Step, write_height_map, write_program
-from .static_contact import body_profile, solver_options
+from ...freefem import run as run_freefem
+from ...histories import force_column, read_info, read_surface, read_surface_3d
+from ...meshing import BlockMeshSpec, BodyMeshSpec, build_block_mesh, build_body_mesh
+from ...roughness import Surface, gaussian, summit_labels
+from ...scenario import is_rough
+from ...solver_io import Body, Control, Mirror, Step, write_height_map, write_program
+from ..static_contact.solve import body_profile, solver_options
 
 
 def is_3d(case: dict) -> bool:

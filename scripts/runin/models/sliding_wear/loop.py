@@ -19,11 +19,11 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .freefem import run as run_freefem
-from .meshing import BodyMeshSpec, build_body_mesh, top_points
-from .solver_io import Body, ComplianceOptions, write_table
-from .static_contact import solver_options
-from .wear import Compliance, WearControl, chained_rows, run_block
+from ...freefem import run as run_freefem
+from ...meshing import BodyMeshSpec, build_body_mesh, top_points
+from ...solver_io import Body, ComplianceOptions, write_table
+from ...wear import Compliance, WearControl, chained_rows, run_block
+from ..static_contact.solve import solver_options
 
 
 def block_edges(case: dict) -> list[float]:
@@ -121,7 +121,7 @@ def collect(case: dict, derived: dict, blocks: list[Path]) -> dict:
     """history (one row per increment, the fresh pin first, with the GIWM and the worn-pin
     asymptote beside it), pressure (fresh pin and every block end), profiles (the same
     states) and remesh (pressure change at each block start against the previous block end)."""
-    from .models.giwm import model as giwm
+    from ..giwm import model as giwm
 
     R, F, k_D = case["geometry"]["radius"], case["load"]["normal_force"], case["wear"]["specific_wear_rate"]
     histories, remesh = chained_rows(blocks, "sliding_distance_m", "contact_radius_mm")

@@ -30,8 +30,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from . import analytic, histories, static_contact
-from .resolve import resolve
+from ... import analytic, histories
+from ...resolve import resolve
+from ..static_contact import solve as static_contact
 
 # The twin is loaded in one step and lifted off: the pin is elastic and fully sliding, so its
 # state at full load does not depend on the path (two load steps gave the same metrics within

@@ -41,7 +41,7 @@ import pandas as pd
 from scipy.optimize import brentq
 from scipy.special import ndtr
 
-from .analytic import hertz_line
+from ...analytic import hertz_line
 
 #: Gaussian surfaces: Rq = sqrt(pi/2) Ra.
 RQ_PER_RA = math.sqrt(math.pi / 2.0)
