@@ -20,6 +20,19 @@ MINIMAL_SCENARIO = {
 }
 
 
+#: Fixtures that run the workflow over many scenarios or at full resolution (minutes each):
+#: every test that uses one is marked `slow` (pytest -m "not slow" leaves it out).
+SLOW_FIXTURES = {"quick_results", "pin_results", "rolling_sliding_results", "rough_rolling_sliding_results",
+                 "rough_pin_results", "rough_rolling2d_results", "ball_rough3d_results", "full_results",
+                 "finished_copy"}
+
+
+def pytest_collection_modifyitems(items):
+    for item in items:
+        if SLOW_FIXTURES & set(getattr(item, "fixturenames", ())):
+            item.add_marker(pytest.mark.slow)
+
+
 #: Every test run uses the direct solver that repeats to the last bit, so that runs compare exactly.
 BITWISE = "direct_solver=umfpack"
 
@@ -216,3 +229,27 @@ def full_results(tmp_path_factory) -> Results:
     return _checked_run(folder, ["ch3_hertz_line", "ch3_critical_line", "val_sphere_on_flat",
                                  "val_sphere_on_flat_3d", "val_pin_on_flat", "val_kogut_etsion"], "full",
                         bitwise=False)
+
+
+#: One small case of every model family at the quick profile, shortened where a loop is long:
+#: what the fast subset runs end to end (pytest -m "not slow").
+SMOKE_CASES = {
+    "ch3_hertz_line": None, "ch4_giwm_aisi52100": None, "ch5_lubricated_case1": None,
+    "smoke_pin": ("ch4_pin_podra", {"solver.wear_blocks": 2}),
+    "smoke_rough_pin": ("ch4_rough_pin_artificial", {"motion.sliding_distance": "2 m"}),
+    "smoke_ball": ("ch5_fe_table51", {"motion.revolutions": 200, "output.saved_revolutions": [200]}),
+    "smoke_rough_ball": ("ch5_rough_artificial", {"motion.revolutions": 200, "output.saved_revolutions": [200]}),
+}
+
+
+@pytest.fixture(scope="session")
+def smoke_results(tmp_path_factory) -> Results:
+    """SMOKE_CASES and a rolling cylinder (Johnson's limit case at 3.6 k) in one quick run."""
+    from runin.checks import johnson_case
+
+    folder = tmp_path_factory.mktemp("smoke")
+    extra = folder / "extra.yaml"
+    scenarios = {name: shipped(spec[0], **spec[1]) for name, spec in SMOKE_CASES.items() if spec}
+    scenarios["smoke_rolling"] = johnson_case(3.6)
+    extra.write_text(yaml.safe_dump({"scenarios": scenarios}))
+    return _checked_run(folder, [*SMOKE_CASES, "smoke_rolling"], "quick", extra, bitwise=False)
