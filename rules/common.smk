@@ -31,6 +31,7 @@ def _load_scenarios():
         expanded = scn.expand_sweeps(raw)
         names = []
         for name in config["run"]:
+            scn.check_name(name, "run")
             if name not in expanded:
                 raise scn.ScenarioError(name, "run", name, f"no such scenario (known: {', '.join(sorted(raw))})")
             members = scn.sweep_members(expanded, name) if expanded[name].get("sweep") else [name]

@@ -102,3 +102,40 @@ def test_every_shipped_scenario_passes_the_schema_and_its_units():
         if case["model"] not in scn.IMPLEMENTED_MODELS:
             with pytest.raises(scn.ScenarioError, match="not implemented"):
                 scn.resolve(name, raw)
+
+
+@pytest.mark.parametrize("name", ["../x", "a/b", "..", ".", "", "two words", "x\\y", "tab\there", "é", 3])
+def test_names_that_are_no_identifiers_are_refused(name):
+    with pytest.raises(scn.ScenarioError, match="letters, digits") as error:
+        scn.expand_sweeps({name: copy.deepcopy(MINIMAL_SCENARIO)})
+    assert error.value.key == "name" and error.value.scenario == str(name)
+    with pytest.raises(scn.ScenarioError) as error:
+        scn.check_name(name, "run")
+    assert error.value.key == "run" and str(name) in str(error.value)
+
+
+@pytest.mark.parametrize("name", ["ch3_hertz_line", "a.b-c_1", "...", "x..y", "A"])
+def test_identifiers_pass_as_names(name):
+    scn.check_name(name)
+
+
+def test_sweep_values_label_their_members_as_names_or_are_refused():
+    rate = "13.5e-9 mm^3/(N*m)"
+    raw = dict(copy.deepcopy(MINIMAL_SCENARIO), sweep={"material.nu": [0.3], "wear.specific_wear_rate": [rate]})
+    assert scn.sweep_members(scn.expand_sweeps({"base": raw}), "base") == [
+        "base__material.nu-0.3__wear.specific_wear_rate-13.5e-9mm3_per_Nm"]
+    for values in (["2 µm"], ["a,b"], [{"E": "1 GPa"}], ["../x"]):
+        raw["sweep"] = {"geometry.radius": values}
+        if values == ["../x"]:  # '/' is spelled _per_: a name, not a path
+            assert "base__geometry.radius-.._per_x" in scn.expand_sweeps({"base": raw})
+            continue
+        with pytest.raises(scn.ScenarioError, match="labels its member") as error:
+            scn.expand_sweeps({"base": raw})
+        assert error.value.scenario == "base" and error.value.key == "sweep.geometry.radius"
+
+
+def test_sweep_values_with_the_same_label_are_refused():
+    raw = dict(copy.deepcopy(MINIMAL_SCENARIO), sweep={"load.normal_force": ["10 N/mm", "10N/mm"]})
+    with pytest.raises(scn.ScenarioError, match="both be named") as error:
+        scn.expand_sweeps({"base": raw})
+    assert error.value.key == "sweep"

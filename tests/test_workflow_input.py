@@ -1,7 +1,11 @@
 """Bad input stops the workflow before any job runs, naming scenario and key."""
+import subprocess
+import sys
+
+import pytest
 import yaml
 
-from conftest import MINIMAL_SCENARIO, run_workflow
+from conftest import MINIMAL_SCENARIO, ROOT, run_workflow
 
 
 def test_invalid_scenario_stops_before_any_job(tmp_path):
@@ -34,3 +38,34 @@ def test_a_solve_that_does_not_converge_fails_its_job_naming_the_log(tmp_path):
     assert "NOT CONVERGED" in log.read_text()
     assert not (results / "hard_case" / "summary.json").exists()
     assert not (results / "hard_case" / "work" / "primary").exists()  # no partial result kept
+
+
+def dry_run(results, run: list[str], scenarios: dict, tmp_path):
+    """`snakemake -n` of `run` with `scenarios` added through --configfile; the CompletedProcess."""
+    extra = tmp_path / "extra.yaml"
+    extra.write_text(yaml.safe_dump({"scenarios": scenarios}))
+    command = [sys.executable, "-m", "snakemake", "-n", "--cores", "1", "--nolock", "-q", "rules",
+               "--configfile", str(extra), "--config", "profile=quick", f"results={results}",
+               f"run=[{','.join(run)}]"]
+    return subprocess.run(command, cwd=ROOT, capture_output=True, text=True, stdin=subprocess.DEVNULL)
+
+
+@pytest.mark.parametrize("name, scenarios", [
+    ("../x", {}),  # a run entry that is a path
+    ("../x", {"../x": MINIMAL_SCENARIO}),  # ... and a scenario of that name (once MissingInput)
+    ("two words", {"two words": MINIMAL_SCENARIO}),
+])
+def test_a_name_that_is_no_identifier_stops_before_any_job(tmp_path, name, scenarios):
+    results = tmp_path / "results"
+    done = dry_run(results, [name], scenarios, tmp_path)
+    assert done.returncode != 0
+    assert f"runin: invalid input: scenario '{name}'" in done.stderr and "letters, digits" in done.stderr
+    assert "MissingInput" not in done.stderr + done.stdout
+    assert not results.exists() and not (tmp_path / "x").exists()
+
+
+def test_a_bad_name_among_the_added_scenarios_stops_the_run_of_others(tmp_path):
+    """Every scenario name given is checked, not only those of the run list."""
+    done = dry_run(tmp_path / "results", ["ch3_hertz_line"], {"a/b": MINIMAL_SCENARIO}, tmp_path)
+    assert done.returncode != 0
+    assert "scenario 'a/b': name = 'a/b'" in done.stderr and "MissingInput" not in done.stderr

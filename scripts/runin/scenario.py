@@ -11,6 +11,7 @@ from __future__ import annotations
 import copy
 import itertools
 import math
+import re
 from functools import lru_cache
 from pathlib import Path
 
@@ -121,8 +122,24 @@ def load_scenario_files(directory: Path) -> dict[str, dict]:
     return scenarios
 
 
+#: A scenario name, also the name of its results folder: letters, digits, `_`, `.` and `-`.
+NAME_PATTERN = re.compile(r"[A-Za-z0-9_.-]+")
+
+
+def check_name(name, key: str = "name", scenario: str | None = None) -> None:
+    """Refuse a scenario name that is no identifier (NAME_PATTERN, not `.` or `..`): the name
+    of a results folder, never a path. `key` is where the name came from (`name`, `run`,
+    `sweep.<key>`), `scenario` the scenario to name in the error (default: `name` itself)."""
+    if isinstance(name, str) and NAME_PATTERN.fullmatch(name) and name not in (".", ".."):
+        return
+    raise ScenarioError(scenario if scenario is not None else str(name), key, name,
+                        "expected a name of letters, digits, '_', '.' and '-' (no path separators, "
+                        "spaces or other characters), not '.' or '..'")
+
+
 def _sweep_label(value) -> str:
-    return str(value).replace(" ", "").replace("/", "_per_").replace("*", "")
+    return (str(value).replace(" ", "").replace("/", "_per_").replace("*", "").replace("^", "")
+            .replace("(", "").replace(")", ""))
 
 
 def expand_sweeps(scenarios: dict[str, dict]) -> dict[str, dict]:
@@ -130,6 +147,7 @@ def expand_sweeps(scenarios: dict[str, dict]) -> dict[str, dict]:
     named `<name>__<key>-<value>[__...]`; the base scenario stays available under its name."""
     expanded = {}
     for name, raw in scenarios.items():
+        check_name(name)
         expanded[name] = raw
         sweep = raw.get("sweep") if isinstance(raw, dict) else None
         if not sweep:
@@ -145,9 +163,23 @@ def expand_sweeps(scenarios: dict[str, dict]) -> dict[str, dict]:
             member.pop("sweep")
             for key, value in zip(keys, values):
                 put(member, key, value)
-            label = "__".join(f"{k}-{_sweep_label(v)}" for k, v in zip(keys, values))
-            expanded[f"{name}__{label}"] = member
+            member_name = name + "__" + "__".join(_sweep_member_label(name, k, v) for k, v in zip(keys, values))
+            check_name(member_name, "sweep", name)
+            if member_name in expanded:
+                raise ScenarioError(name, "sweep", sweep, f"two members would both be named '{member_name}'")
+            expanded[member_name] = member
     return expanded
+
+
+def _sweep_member_label(name: str, key: str, value) -> str:
+    """`<key>-<value>` of a sweep member's name, refused (naming `sweep.<key>`) where it is no
+    part of a name: _sweep_label drops spaces, `*`, `^` and brackets and spells `/` `_per_`."""
+    label = f"{key}-{_sweep_label(value)}"
+    if not NAME_PATTERN.fullmatch(label):
+        raise ScenarioError(name, f"sweep.{key}", value,
+                            f"labels its member '{label}': expected a key and value of letters, digits, '_', '.' "
+                            "and '-' (spaces, '*', '^' and brackets are dropped, '/' is spelled '_per_')")
+    return label
 
 
 def sweep_members(scenarios: dict[str, dict], name: str) -> list[str]:
