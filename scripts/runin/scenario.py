@@ -970,7 +970,136 @@ def resolve(name: str, raw: dict, profile: str = "full") -> tuple[dict, dict]:
     for key in PROFILE_KEYS:
         if key in case["geometry"]:
             derived[key] = read_profile(name, f"geometry.{key}", case["geometry"][key])
+    check_geometry(name, case, derived)
     return case, derived
+
+
+# --------------------------------------------------------------------------- meshability
+
+#: The smallest contact element of a 2D mesh [mm]: FreeFEM's reader of gmsh meshes (gmshload)
+#: stops at a triangle under 1e-8 mm^2, and gmsh makes some of 0.07 to 0.3 h^2 (measured on
+#: the shipped meshes; the finest, val_kogut_etsion at omega* = 1, has h = 0.00048 mm).
+MIN_CONTACT_SIZE_2D = 4e-4
+
+
+def _mm(value: float) -> str:
+    return f"{value:.6g} mm"
+
+
+def _shown(case: dict, key: str):
+    """The value of `key` for an error message: a length with its unit (mm)."""
+    value = get(case, key)
+    return _mm(value) if QUANTITY_KINDS.get(key) == "length" and isinstance(value, float) else value
+
+
+def _mesh_specs(case: dict, derived: dict) -> list[tuple[object, object, dict]]:
+    """The meshes the scenario's model builds first (and those of a mesh study), as (spec,
+    top profile or None, keys): runin.meshing's BodyMeshSpec (2D) or BlockMeshSpec (3D),
+    made by the model's own spec function, and the dotted keys that set the spec's fine zone
+    (`zone`, `zone_y`, `zone_depth`) and, where not mesh.contact_size, its element size
+    (`contact_size`). Models without a finite-element mesh have none."""
+    from . import rolling, rolling_sliding, rough_rolling_sliding, rough_sliding_wear, sliding_wear, static_contact
+
+    model, dimension, kind = case["model"], case.get("dimension"), case["geometry"]["kind"]
+    top = static_contact.body_profile(case, derived)  # a pin's sphere, a body profile, or None (flat)
+    if model == "static_contact" and dimension == "3d":
+        return [(static_contact.block_spec(case), None, {})]
+    if model == "static_contact":
+        keys = {"zone": "mesh.zone_half_width"}
+        study = [(static_contact.mesh_spec(case, size), top, dict(keys, contact_size="mesh.study"))
+                 for _, size in static_contact.study_sizes(case, derived)]
+        return [(static_contact.mesh_spec(case), top, keys)] + study
+    if model == "sliding_wear" and dimension == "3d":
+        zone = {"zone": "mesh.zone_half_width", "zone_y": "mesh.zone_half_width", "zone_depth": "mesh.zone_depth"}
+        return [(rough_sliding_wear.block_mesh_spec(case), None, zone)]
+    if model == "sliding_wear":
+        fresh = sliding_wear.block_mesh_spec(case, derived["hertz_radius"])[0]  # the first block's
+        return [(fresh, top, {"zone": "mesh.wear_zone_factor"})]
+    if model == "rolling_contact" or kind == "sphere_on_flat":  # a ball on a worn flat rolls in runin.rolling
+        if dimension == "3d":
+            zone = {"zone": "motion.rolling_distance", "zone_y": "mesh.zone_half_width",
+                    "zone_depth": "mesh.zone_depth"}
+            return [(rolling.block_spec(case, derived), None, zone)]
+        return [(rolling.mesh_spec(case, derived), top, {"zone": "motion.rolling_distance"})]
+    if model == "rolling_sliding_wear" and is_rough(case):
+        zone = {"zone": "mesh.zone_factor_x", "zone_y": "mesh.zone_factor_y", "zone_depth": "mesh.zone_depth"}
+        return [(rough_rolling_sliding.block_mesh_spec(case, derived), None, zone)]
+    if model == "rolling_sliding_wear":
+        zone = {"zone": "mesh.zone_factor_x", "zone_y": "mesh.zone_factor_y", "zone_depth": "mesh.zone_factor_x"}
+        return [(rolling_sliding.block_mesh_spec(case, derived, derived["hertz_semi_axis_y"]), None, zone)]
+    return []
+
+
+def check_geometry(name: str, case: dict, derived: dict) -> None:
+    """Refuse geometry and mesh sizes (solver units, mm) that the mesh builders of
+    runin.meshing cannot mesh, or would mesh as another body, naming the dotted key, its
+    value and the limit: a pin_on_flat wider than its radius (the half body's width, the
+    width in axisymmetry and half of it in plane strain, at most geometry.radius); a top
+    surface (the pin's sphere, a body profile) that comes within one contact element of the
+    bottom (geometry.depth); 2D contact elements under MIN_CONTACT_SIZE_2D; a fine zone
+    beyond the body; a gridded zone (3D wear loops, 3D rolling) wider or deeper than the
+    block; far elements finer than the contact ones where the builder does not coarsen them
+    itself. Called by resolve() after the defaults."""
+    geometry = case["geometry"]
+    for spec, profile, keys in _mesh_specs(case, derived):
+        if hasattr(spec, "axis"):
+            if geometry["kind"] == "pin_on_flat" and spec.x_max > geometry["radius"]:
+                factor = 2.0 if case["dimension"] == "plane_strain" else 1.0
+                raise ScenarioError(name, "geometry.width", _mm(geometry["width"]),
+                                    f"expected at most {_mm(factor * geometry['radius'])}: the pin's body reaches "
+                                    f"{_mm(spec.x_max)} from its axis (plane strain: its middle), at most its radius "
+                                    "(geometry.radius; equal: a full hemisphere, with geometry.depth above the radius)")
+            _check_body_spec(name, case, spec, profile, keys)
+        else:
+            _check_block_spec(name, case, spec, keys)
+
+
+def _check_body_spec(name: str, case: dict, spec, profile, keys: dict) -> None:
+    """A 2D body (meshing.BodyMeshSpec, mm): contact elements FreeFEM can read, its fine
+    zone on the top within the body, and its top at least one contact element above its
+    bottom everywhere (gmsh cannot mesh a top that meets or crosses the bottom, and FreeFEM
+    refuses the flat elements of one that comes close)."""
+    from .meshing import top_points
+
+    if spec.h_contact < MIN_CONTACT_SIZE_2D:
+        key = keys.get("contact_size", "mesh.contact_size")
+        raise ScenarioError(name, key, _mm(spec.h_contact) if key == "mesh.contact_size" else get(case, key),
+                            f"expected contact elements of at least {_mm(MIN_CONTACT_SIZE_2D)} in 2D: FreeFEM's "
+                            "reader of gmsh meshes refuses triangles under 1e-8 mm^2, and gmsh makes some of a "
+                            "tenth of the element size squared")
+    if spec.zone[1] > spec.x_max:
+        raise ScenarioError(name, keys["zone"], _shown(case, keys["zone"]),
+                            f"expected a fine zone within the body: it reaches {_mm(spec.zone[1] - spec.x_min)} "
+                            f"of the {_mm(spec.x_max - spec.x_min)} wide body (geometry.width)")
+    if profile is None:
+        lowest = 0.0
+    else:
+        lowest = float(min(profile(top_points(spec, profile))))
+    if spec.depth + lowest < spec.h_contact:
+        raise ScenarioError(name, "geometry.depth", _mm(spec.depth),
+                            f"expected more than {_mm(spec.h_contact - lowest)}: the top surface lies up to "
+                            f"{_mm(-lowest)} below the contact point across the body (geometry.width = "
+                            f"{_shown(case, 'geometry.width')}), and the body needs one contact element "
+                            f"({_mm(spec.h_contact)}, mesh.contact_size) below it")
+
+
+def _check_block_spec(name: str, case: dict, spec, keys: dict) -> None:
+    """A 3D block (meshing.BlockMeshSpec, mm): a gridded fine zone (structured_top) inside
+    the block (gmsh meshes one that sticks out as part of the body), and far elements no
+    finer than the contact ones."""
+    if spec.structured_top:
+        for key, reach, extent, what in ((keys["zone"], spec.zone_x[1], spec.x_max, "along x"),
+                                         (keys["zone_y"], spec.zone_y, spec.y_max, "across (y)"),
+                                         (keys["zone_depth"], spec.zone_depth, spec.depth, "in depth")):
+            if reach > extent:
+                limit = "geometry.depth" if what == "in depth" else "geometry.width"
+                raise ScenarioError(name, key, _shown(case, key),
+                                    f"expected a fine zone within the block: it reaches {_mm(reach)} {what}, "
+                                    f"the block {_mm(extent)} ({limit})")
+    if spec.h_far < spec.h_contact:
+        raise ScenarioError(name, "mesh.far_size", _mm(spec.h_far),
+                            f"expected at least mesh.contact_size = {_mm(spec.h_contact)}: the far elements "
+                            "are the coarse ones")
 
 
 # --------------------------------------------------------------------------- output
