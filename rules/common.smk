@@ -36,6 +36,7 @@ def _load_scenarios():
         expanded = scn.expand_sweeps(raw)
         names = []
         for name in config["run"]:
+            scn.check_name(name, "run")
             if name not in expanded:
                 raise scn.ScenarioError(name, "run", name, f"no such scenario (known: {', '.join(sorted(raw))})")
             members = scn.sweep_members(expanded, name) if expanded[name].get("sweep") else [name]
@@ -95,9 +96,9 @@ def code(*entries):
 
 
 def resolve_code(wc):
-    """What resolving runs: the loading and validation, and the defaults of the scenario's
-    own model package."""
-    return code_of("runin.resolve", f"runin.models.{models.PACKAGES[family(wc.name)]}")
+    """What resolving runs: the loading and validation, and the defaults and mesh specs of
+    the scenario's own model package."""
+    return code_of("runin.resolve", *models.resolve_modules(family(wc.name)))
 
 
 def final_outputs():
@@ -131,8 +132,8 @@ def solve_dirs(name):
 
 
 def study_levels(name):
-    """The levels of the scenario's mesh study (runin.models.static_contact.solve.study_sizes)."""
-    from runin.models.static_contact.solve import study_sizes
+    """The levels of the scenario's mesh study (runin.models.static_contact.mesh.study_sizes)."""
+    from runin.models.static_contact.mesh import study_sizes
 
     return list(range(len(study_sizes(*RESOLVED[name]))))
 

@@ -17,7 +17,8 @@ GETARGV = re.compile(r'getARGV\(\s*"-(\w+)"\s*,\s*([^)]*?)\s*\)')
 #: Each record and the files of freefem/ whose options it mirrors.
 RECORDS = {"contact": (sio.ContactOptions, ["include/params.idp"]),
            "compliance": (sio.ComplianceOptions, ["include/params.idp", "include/compliance.idp"]),
-           "ehl": (sio.EhlOptions, ["ehl_line.edp"])}
+           "ehl": (sio.EhlOptions, ["ehl_line.edp"]),
+           "mesh_check": (sio.MeshCheckOptions, ["mesh_check.edp"])}
 
 
 def literal(text: str):

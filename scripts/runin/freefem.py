@@ -22,7 +22,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from .provenance import direct_solver
-from .solver_io import ContactOptions, EhlOptions, to_argv
+from .solver_io import ContactOptions, EhlOptions, MeshCheckOptions, to_argv
 
 ROOT = Path(__file__).resolve().parents[2]
 FREEFEM_DIR = ROOT / "freefem"
@@ -116,7 +116,7 @@ def environment(threads: int = 1) -> dict:
     return env
 
 
-def run(script: str, options: ContactOptions | EhlOptions, log: Path, threads: int = 1) -> float:
+def run(script: str, options: ContactOptions | EhlOptions | MeshCheckOptions, log: Path, threads: int = 1) -> float:
     """Run freefem/<script> with the command line of the options record `options`
     (solver_io.to_argv; a contact or compliance record left at params.idp's direct solver
     runs on this process's, direct_solver()); return the wall time in s.

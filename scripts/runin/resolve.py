@@ -20,6 +20,7 @@ import numpy as np
 import yaml
 
 from . import models, provenance
+from .meshability import check_geometry
 from .scenario import (
     PROFILE_KEYS,
     PROFILES,
@@ -59,6 +60,7 @@ def resolve(name: str, raw: dict, profile: str = "full") -> tuple[dict, dict]:
     for key in PROFILE_KEYS:
         if key in case["geometry"]:
             derived[key] = read_profile(name, f"geometry.{key}", case["geometry"][key])
+    check_geometry(name, case, derived)
     return case, derived
 
 

@@ -163,6 +163,14 @@ class EhlOptions:
     out: Path | None = None  #: the film table (and out.info beside it)
 
 
+@dataclass(frozen=True, kw_only=True)
+class MeshCheckOptions:
+    """The options of mesh_check.edp: read a body mesh as the solvers do, and report it."""
+
+    mesh: Path | None = None  #: the gmsh mesh (.msh)
+    dim: int = 2  #: 2 (triangles) or 3 (tetrahedra)
+
+
 def _text(default, value) -> str:
     """An option's value as FreeFEM reads it, by the type of its default: a path absolute
     (FreeFEM runs in freefem/), a real as repr (the very double; numpy scalars too), an
@@ -176,7 +184,7 @@ def _text(default, value) -> str:
     return str(int(value))
 
 
-def to_argv(options: ContactOptions | EhlOptions) -> list[str]:
+def to_argv(options: ContactOptions | EhlOptions | MeshCheckOptions) -> list[str]:
     """The command line `-name value ...` of an options record: every option whose text
     differs from its default's (a path whenever it is given); FreeFEM reads the others'
     defaults, the same numbers."""

@@ -15,6 +15,7 @@ The entry points of a family's jobs live in the package's modules (see docs/addi
 from __future__ import annotations
 
 import importlib
+import importlib.util
 from types import ModuleType
 
 from ..scenario import is_rough
@@ -53,6 +54,13 @@ def family(case: dict) -> str:
 def rules_files() -> list[str]:
     """The rules file of every model package, rules/<package>.smk (the Snakefile includes them)."""
     return [f"rules/{name}.smk" for name in dict.fromkeys(PACKAGES.values())]
+
+
+def resolve_modules(name: str) -> list[str]:
+    """The modules that resolving a scenario of family `name` runs besides runin.resolve: its
+    package (the defaults) and, for a meshed model, the package's mesh module."""
+    base = f"{__name__}.{PACKAGES[name]}"
+    return [base] + ([f"{base}.mesh"] if importlib.util.find_spec(f"{base}.mesh") else [])
 
 
 def package(name: str) -> ModuleType:

@@ -26,27 +26,12 @@ import pandas as pd
 
 from ...freefem import run as run_freefem
 from ...histories import force_column, read_info, read_surface, read_surface_3d
-from ...meshing import BlockMeshSpec, BodyMeshSpec, build_block_mesh, build_body_mesh
+from ...meshing import build_block_mesh, build_body_mesh
 from ...roughness import Surface, gaussian, summit_labels
 from ...scenario import is_rough
 from ...solver_io import Body, Control, Mirror, Step, write_height_map, write_program
 from ..static_contact.solve import body_profile, solver_options
-
-
-def is_3d(case: dict) -> bool:
-    """A ball rolling over a block in 3D (else a cylinder in plane strain)."""
-    return case.get("dimension") == "3d"
-
-
-def track(case: dict, derived: dict) -> tuple[float, float, float]:
-    """Start and end of the rolled track, centred on the block, and the increment [mm]
-    (rolling_step_fraction of the contact size; in 3D at least rolling_step_min_elements
-    elements)."""
-    length = case["motion"]["rolling_distance"]
-    step = case["solver"]["rolling_step_fraction"] * derived["contact_size_estimate"]
-    if is_3d(case):
-        step = max(step, case["solver"]["rolling_step_min_elements"] * case["mesh"]["contact_size"])
-    return -0.5 * length, 0.5 * length, step
+from .mesh import block_spec, is_3d, mesh_spec, track
 
 
 def strip_map(case: dict, derived: dict) -> tuple[np.ndarray, float, float, float]:
@@ -128,28 +113,6 @@ def middle_steps(case: dict, derived: dict) -> list[int]:
     ramp = case["solver"]["load_steps"]
     per_pass = ramp + len(positions) + 1
     return [cycle * per_pass + ramp + middle + 1 for cycle in range(case["load"]["passes"])]
-
-
-def mesh_spec(case: dict, derived: dict) -> BodyMeshSpec:
-    """The whole block; a fine zone over the track and two contact widths beyond it."""
-    geometry, mesh = case["geometry"], case["mesh"]
-    x0, x1, _ = track(case, derived)
-    margin = 2.0 * derived["contact_size_estimate"]
-    return BodyMeshSpec(x_min=-0.5 * geometry["width"], x_max=0.5 * geometry["width"], depth=geometry["depth"],
-                        zone=(x0 - margin, x1 + margin), h_contact=mesh["contact_size"],
-                        h_far=max(mesh["far_size"], mesh["contact_size"]), zone_depth=mesh["zone_depth"],
-                        grading=mesh["grading"], axis=False)
-
-
-def block_spec(case: dict, derived: dict) -> BlockMeshSpec:
-    """3D: the whole block (a rough strip has no symmetry), its top gridded over the fine
-    zone |x| <= zone_length, |y| <= zone_half_width."""
-    geometry, mesh = case["geometry"], case["mesh"]
-    width, zone = geometry["width"], derived["zone_length"]
-    return BlockMeshSpec(x_min=-width, x_max=width, y_max=width, depth=geometry["depth"], zone_x=(-zone, zone),
-                         zone_y=mesh["zone_half_width"], h_contact=mesh["contact_size"],
-                         h_far=max(mesh["far_size"], mesh["contact_size"]), zone_depth=mesh["zone_depth"],
-                         grading=mesh["grading"], structured_top=True, full=True)
 
 
 def solve(case: dict, derived: dict, workdir: Path, log: Path) -> dict:

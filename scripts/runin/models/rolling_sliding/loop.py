@@ -53,6 +53,7 @@ from ...histories import contact_edge, read_info
 from ...meshing import BlockMeshSpec, build_block_mesh
 from ...solver_io import Body, ComplianceOptions, Counterface, Mirror, write_table
 from ...wear import Compliance, chained_rows, contact_solve, nodal_pressure
+from .mesh import block_mesh_spec
 
 
 def radii(case: dict) -> tuple[float, float]:
@@ -213,19 +214,6 @@ def run_block(comp: Compliance, grid: Grid, gap_shape: np.ndarray, worn_before: 
         s += 2.0 * shape["a_x"] * motion.slip * dn  # a point of the centre row slides 2 a_x slip per revolution
         n += dn
         step += 1
-
-
-def block_mesh_spec(case: dict, derived: dict, semi_axis_y: float) -> BlockMeshSpec:
-    """Quarter block with a gridded fine zone: zone_factor_x Hertz semi-axes along x (the
-    contact narrows as it wears) and zone_factor_y current semi-axes across (it widens), in
-    whole grid spacings, so that every block's grid holds the rows of the first."""
-    mesh, geometry = case["mesh"], case["geometry"]
-    h = mesh["contact_size"]
-    zone_x = h * math.ceil(mesh["zone_factor_x"] * derived["hertz_semi_axis_x"] / h - 1e-9)
-    zone_y = h * math.ceil(mesh["zone_factor_y"] * semi_axis_y / h - 1e-9)
-    return BlockMeshSpec(x_min=0.0, x_max=geometry["width"], y_max=geometry["width"], depth=geometry["depth"],
-                         zone_x=(0.0, zone_x), zone_y=zone_y, h_contact=h, h_far=mesh["far_size"],
-                         zone_depth=zone_x, grading=mesh["grading"], structured_top=True)
 
 
 def fe_options(case: dict, derived: dict, fe: Path, spec: BlockMeshSpec, radii_xy: tuple[float, float],

@@ -63,6 +63,7 @@ from ..rolling_sliding.loop import (
     radii,
     write_block,
 )
+from .mesh import block_mesh_spec
 
 #: The thesis' asperity numbers (Fig. 5.18-5.21): lattice site (i along x, j along y).
 THESIS_NUMBERS = {(0, 0): 1, (-1, 0): 2, (1, 0): 3, (0, 1): 4, (0, -1): 5}
@@ -316,20 +317,6 @@ def loop_of(case: dict, derived: dict, nodes: Nodes) -> Loop:
     motion = motion_of(case, derived)
     return Loop(nodes, lattice_of(case), nodes.x**2 / (2.0 * R_x) + nodes.y**2 / (2.0 * R_y),
                 case["load"]["normal_force"], motion.wear_rate, motion.slip, derived["contact_modulus"])
-
-
-def block_mesh_spec(case: dict, derived: dict) -> BlockMeshSpec:
-    """Half block (mirrored at y = 0) with a gridded fine zone of zone_factor_x Hertz
-    semi-axes either side of x = 0 and zone_factor_y across, in whole grid spacings, a thin
-    fine layer (mesh.zone_depth) under it."""
-    mesh, geometry = case["mesh"], case["geometry"]
-    h = mesh["contact_size"]
-    zone_x = h * math.ceil(mesh["zone_factor_x"] * derived["hertz_semi_axis_x"] / h - 1e-9)
-    zone_y = h * math.ceil(mesh["zone_factor_y"] * derived["hertz_semi_axis_y"] / h - 1e-9)
-    return BlockMeshSpec(x_min=-geometry["width"], x_max=geometry["width"], y_max=geometry["width"],
-                         depth=geometry["depth"], zone_x=(-zone_x, zone_x), zone_y=zone_y, h_contact=h,
-                         h_far=mesh["far_size"], zone_depth=mesh["zone_depth"], grading=mesh["grading"],
-                         structured_top=True)
 
 
 def write_body_map(loop: Loop, worn: np.ndarray, path: Path) -> None:

@@ -44,13 +44,14 @@ import pandas as pd
 
 from ...analytic import hertz_point
 from ...freefem import run as run_freefem
-from ...meshing import BlockMeshSpec, build_block_mesh
+from ...meshing import build_block_mesh
 from ...roughness import Surface, asperity_heights, gaussian, summit_labels
 from ...solver_io import Body, Mirror, write_height_map
 from ...wear import Compliance, asperity_block_tables, chained_rows
 from ..rolling_sliding.loop import fe_options, write_block
 from ..rough_rolling_sliding.loop import Solver, fe_solver
 from ..sliding_wear.loop import block_edges
+from .mesh import block_mesh_spec
 
 
 @dataclass(frozen=True)
@@ -241,17 +242,6 @@ def control_of(case: dict) -> tuple[float, float, float]:
     solver = case["solver"]
     return (solver["stability_factor"], solver["wear_step_fraction"],
             solver["increment_fraction"] * case["motion"]["sliding_distance"])
-
-
-def block_mesh_spec(case: dict) -> BlockMeshSpec:
-    """The full block with a gridded fine zone of zone_half_width either side of the apex
-    in x and y, a thin fine layer (mesh.zone_depth) under it."""
-    mesh, geometry = case["mesh"], case["geometry"]
-    half = mesh["zone_half_width"]
-    return BlockMeshSpec(x_min=-geometry["width"], x_max=geometry["width"], y_max=geometry["width"],
-                         depth=geometry["depth"], zone_x=(-half, half), zone_y=half, h_contact=mesh["contact_size"],
-                         h_far=mesh["far_size"], zone_depth=mesh["zone_depth"], grading=mesh["grading"],
-                         structured_top=True, full=True)
 
 
 def grid_of(case: dict, comp: Compliance | None) -> Grid:

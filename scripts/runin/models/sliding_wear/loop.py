@@ -12,7 +12,6 @@ Units: mm, N, MPa.
 from __future__ import annotations
 
 import json
-import math
 import time
 from pathlib import Path
 
@@ -20,10 +19,11 @@ import numpy as np
 import pandas as pd
 
 from ...freefem import run as run_freefem
-from ...meshing import BodyMeshSpec, build_body_mesh, top_points
+from ...meshing import build_body_mesh, top_points
 from ...solver_io import Body, ComplianceOptions, write_table
 from ...wear import Compliance, WearControl, chained_rows, run_block
 from ..static_contact.solve import solver_options
+from .mesh import block_mesh_spec
 
 
 def block_edges(case: dict) -> list[float]:
@@ -41,21 +41,6 @@ def worn_profile(case: dict, worn: pd.DataFrame):
     R = case["geometry"]["radius"]
     r, w = worn["r_mm"].to_numpy(), worn["w_mm"].to_numpy()
     return lambda x: -(R - np.sqrt(np.maximum(R**2 - np.asarray(x) ** 2, 0.0))) - np.interp(x, r, w, right=0.0)
-
-
-def block_mesh_spec(case: dict, contact_radius: float) -> tuple[BodyMeshSpec, float]:
-    """Mesh of one block: a fine zone of `wear_zone_factor` current contact radii at the
-    element size of the fresh Hertz contact (the same resolution in every block, so that a
-    remesh changes the geometry only), the body of the scenario; returns it with the
-    compliance zone radius."""
-    mesh, geometry = case["mesh"], case["geometry"]
-    h = mesh["contact_size"]
-    # A whole number of elements: the zone's vertices lie on the grid r = i h of every block.
-    zone = h * math.ceil(mesh["wear_zone_factor"] * contact_radius / h)
-    spec = BodyMeshSpec(x_min=0.0, x_max=geometry["width"], depth=geometry["depth"], zone=(0.0, zone),
-                        h_contact=h, h_far=max(mesh["far_size"], h), zone_depth=zone, grading=mesh["grading"],
-                        axis=True)
-    return spec, zone
 
 
 def solve_block(case: dict, derived: dict, k: int, previous: Path | None, out: Path, log: Path) -> dict:

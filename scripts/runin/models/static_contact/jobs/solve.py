@@ -8,6 +8,7 @@ from pathlib import Path
 
 from runin import provenance
 from runin.models.static_contact import solve as static_contact
+from runin.models.static_contact.mesh import study_sizes
 from runin.resolve import load_resolved
 
 name, case, derived = load_resolved(snakemake.input[0])
@@ -21,7 +22,7 @@ if role == "secondary":
         raise ValueError(f"scenario '{name}': solver.controls lists one control only")
     control, peak = other[0], static_contact.peak_of(Path(snakemake.input[1]), other[0])
 elif role == "study":
-    label, size = static_contact.study_sizes(case, derived)[int(snakemake.wildcards.level)]
+    label, size = study_sizes(case, derived)[int(snakemake.wildcards.level)]
 timing = static_contact.solve(case, derived, workdir, control, peak, contact_size=size, log=Path(snakemake.log[0]))
 timing["role"] = role
 if size is not None:

@@ -1,0 +1,68 @@
+"""The meshes of a static contact: the half body (2D) or the quarter block (3D) sized from the
+scenario, with the body's undeformed top (mm)."""
+from __future__ import annotations
+
+import numpy as np
+
+from ...meshing import BlockMeshSpec, BodyMeshSpec
+
+
+def body_profile(case: dict, derived: dict):
+    """Undeformed top y(x) [mm] of the body, or None for a flat top."""
+    geometry = case["geometry"]
+    if "body_profile" in derived:
+        x, z = derived["body_profile"]
+        return lambda xs: np.interp(xs, x, z)
+    if geometry["kind"] != "pin_on_flat":
+        return None
+    R = geometry["radius"]
+    return lambda x: -(R - np.sqrt(np.maximum(R**2 - np.asarray(x) ** 2, 0.0)))
+
+
+def mesh_spec(case: dict, contact_size: float | None = None) -> BodyMeshSpec:
+    """Half body (symmetry or axis at x = 0) for the static cases; sizes from the scenario."""
+    geometry, mesh = case["geometry"], case["mesh"]
+    line = case["dimension"] == "plane_strain"
+    half_width = geometry["width"] / 2 if line else geometry["width"]
+    h = contact_size or mesh["contact_size"]
+    zone = max(mesh["zone_half_width"], h)
+    return BodyMeshSpec(x_min=0.0, x_max=half_width, depth=geometry["depth"], zone=(0.0, min(zone, 0.5 * half_width)),
+                        h_contact=h, h_far=max(mesh["far_size"], h), zone_depth=mesh["zone_depth"],
+                        grading=mesh["grading"], axis=True)
+
+
+def sliding_friction(case: dict) -> float:
+    """Coulomb coefficient of the traction mu p along +x in a 3D static solve (0: none); 2D
+    static cases stay frictionless."""
+    return float(case.get("friction") or 0.0) if case["dimension"] == "3d" else 0.0
+
+
+def block_spec(case: dict, contact_size: float | None = None) -> BlockMeshSpec:
+    """Quarter block (symmetry planes x = 0 and y = 0) of a 3D static case, or the half block
+    (symmetric in y only) when friction along x breaks the symmetry in x."""
+    geometry, mesh = case["geometry"], case["mesh"]
+    h = contact_size or mesh["contact_size"]
+    zone = min(max(mesh["zone_half_width"], h), 0.5 * geometry["width"])
+    half = sliding_friction(case) > 0.0
+    return BlockMeshSpec(x_min=-geometry["width"] if half else 0.0, x_max=geometry["width"], y_max=geometry["width"],
+                         depth=geometry["depth"], zone_x=(-zone if half else 0.0, zone), zone_y=zone, h_contact=h,
+                         h_far=max(mesh["far_size"], h), zone_depth=mesh["zone_depth"], grading=mesh["grading"])
+
+
+def study_sizes(case: dict, derived: dict) -> list[tuple[str, float]]:
+    """Element sizes of the mesh study [mm], labelled by their definition (e.g. '0.01 R', 'b/20')."""
+    study = case["mesh"].get("study") or {}
+    R, b = case["geometry"]["radius"], derived["contact_size_estimate"]
+    sizes = [(f"{f:g} R", f * R) for f in study.get("radius_fractions", [])]
+    sizes += [(f"b/{1 / f:g}", f * b) for f in study.get("width_fractions", [])]
+    return sizes
+
+
+def mesh_specs(case: dict, derived: dict) -> list[tuple[object, object, dict]]:
+    """The body (and the mesh study's bodies) as (spec, top profile, the keys that set its
+    fine zone and element size), for runin.meshability."""
+    if case["dimension"] == "3d":
+        return [(block_spec(case), None, {})]
+    top, keys = body_profile(case, derived), {"zone": "mesh.zone_half_width"}
+    study = [(mesh_spec(case, size), top, dict(keys, contact_size="mesh.study")) for _, size in study_sizes(case, derived)]
+    return [(mesh_spec(case), top, keys)] + study
