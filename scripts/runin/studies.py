@@ -1,0 +1,61 @@
+"""What the rolling studies share (rules/studies.smk, scripts/studies/): a shipped rolling
+scenario with its load, mesh or solver changed, resolved for one pass, and that pass rolled
+in a scratch folder."""
+from __future__ import annotations
+
+import tempfile
+import time
+from pathlib import Path
+
+import pandas as pd
+import yaml
+
+from runin import histories, rolling
+from runin.resolve import resolve
+from runin.solver_io import Control
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def shipped(name: str) -> dict:
+    """The shipped scenario file `name` as written (units unresolved)."""
+    return yaml.safe_load((ROOT / "config" / "scenarios" / f"{name}.yaml").read_text())
+
+
+def scenario_case(name: str, load: dict, profile: str = "full", **blocks) -> tuple[dict, dict]:
+    """(case, derived) of the rolling scenario `name` under `load` (its load block's keys,
+    such as interference_ratio), one pass; `blocks` replace whole scenario blocks (mesh=...,
+    solver=...), and the scenario's quick overrides of those blocks with them."""
+    raw = shipped(name)
+    raw.pop("sweep", None)
+    raw["load"].update(load, passes=1)
+    raw.update(blocks)
+    raw["quick"] = {key: value for key, value in raw.get("quick", {}).items() if key.split(".")[0] not in blocks}
+    return resolve(name, raw, profile)
+
+
+def smooth_case(ratio: float, half_widths: float, profile: str = "full", **blocks) -> tuple[dict, dict]:
+    """scenario_case of ch3_rolling_smooth over a track of `half_widths` contact half widths."""
+    case, derived = scenario_case("ch3_rolling_smooth", {"interference_ratio": ratio}, profile, **blocks)
+    case["motion"]["rolling_distance"] = half_widths * derived["contact_size_estimate"]
+    return case, derived
+
+
+def roll_pass(case: dict, derived: dict) -> tuple[dict, pd.DataFrame, pd.DataFrame, int, float]:
+    """Roll `case` (one pass) in a scratch folder: the pass's metrics (rolling.collect), the
+    solver's steps, the surface after lift-off, the DOFs and the wall time [s]."""
+    with tempfile.TemporaryDirectory() as folder:
+        run = Path(folder)
+        start = time.perf_counter()
+        rolling.solve(case, derived, run, run / "freefem.log")
+        wall = time.perf_counter() - start
+        first = rolling.collect(case, derived, run)[2]["passes"][0]
+        steps = pd.read_csv(run / "steps.tsv", sep="\t")
+        lift_off = int(steps.loc[steps["control"] == Control.LIFT_OFF, "step"].iloc[0])
+        surface = histories.read_surface(run / f"surface_{lift_off:04d}.txt")
+        return first, steps, surface, histories.read_info(run)["ndof"], wall
+
+
+def rows(files: list[str]) -> pd.DataFrame:
+    """The one-row tables of a study's jobs, in the order given."""
+    return pd.concat([pd.read_csv(file) for file in files], ignore_index=True)
