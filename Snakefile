@@ -9,7 +9,8 @@ configfile: "config/config.yaml"
 
 # The plumbing, the resolve step and the chains the wear loops share; then each model
 # package's rules file (rules/<package>.smk, as the model registry lists them); then the
-# validation table across scenarios and the generated documentation.
+# validation table across scenarios, the studies (targets of their own) and the generated
+# documentation.
 include: "rules/common.smk"
 include: "rules/resolve.smk"
 include: "rules/wear_loops.smk"
@@ -21,6 +22,7 @@ for rules_file in models.rules_files():
 
 
 include: "rules/validation.smk"
+include: "rules/studies.smk"
 include: "rules/docs.smk"
 
 

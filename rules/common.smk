@@ -6,6 +6,7 @@ import re
 import sys
 from pathlib import Path
 
+import yaml
 from snakemake.utils import validate
 
 validate(config, "../config/schema/config.schema.yaml")
@@ -174,3 +175,74 @@ def giwm_sweep_reference(name):
     base, derived = resolve(name, raw, PROFILE)
     return {"normal_force_N": base["load"]["normal_force"], "slip": derived["slip"],
             "velocity_1_mm_per_s": base["motion"]["velocity_1"]}
+
+
+# --------------------------------------------------------------------------- studies
+
+# The studies of rules/studies.smk: set (studies, studies_quick) -> study -> configuration.
+STUDIES = yaml.safe_load((ROOT / "config" / "studies.yaml").read_text())
+validate(STUDIES, "../config/schema/studies.schema.yaml")
+#: The files of each study but the rolling step study (whose are its tables' names).
+STUDY_FILES = {"solve_scaling": ["solve_scaling.csv", "solve_scaling.png"], "rolling_steps": ["rolling_steps.csv"],
+               "rolling_track_study": ["rolling_track_study.csv", "rolling_track_profiles.csv"],
+               "rough_grid_study": ["rough_grid_study.csv"],
+               "rolling_3d_steps": ["rolling_3d_steps.csv", "rolling_3d_steps_steps.tsv"]}
+
+
+def study_outputs(study_set):
+    """Every table and figure of the studies of `study_set`, in {RESULTS}/<study_set>/."""
+    files = []
+    for name, settings in STUDIES[study_set].items():
+        files += [f"{table}.csv" for table in settings] if name == "rolling_step_study" else STUDY_FILES[name]
+    return [f"{RESULTS}/{study_set}/{file}" for file in files]
+
+
+def published_studies(wildcards=None):
+    """The outputs of the `studies` set that docs/performance.md cites (a caption of
+    docs_pages.BENCHMARKS, a figure beside its table): what publish_studies copies."""
+    from docs_pages import BENCHMARKS
+
+    return [f for f in study_outputs("studies") if Path(f).name.replace(".png", ".csv") in BENCHMARKS]
+
+
+def study_settings(wc, name):
+    """The configuration of study `name` in the set of the job's wildcards."""
+    return STUDIES[wc.study_set][name]
+
+
+def step_tables():
+    """Regular expression matching the tables of the rolling step study (a wildcard constraint)."""
+    tables = {table for settings in STUDIES.values() for table in settings.get("rolling_step_study", {})}
+    return "|".join(re.escape(table) for table in sorted(tables)) or "(?!)"
+
+
+def run_label(run):
+    """The folder of a run of the rolling step study: its load, mesh and further settings."""
+    if "force" in run:
+        return f"{run['force']:g}N_{run['profile']}"
+    settings = {**run.get("mesh", {}), **run.get("solver", {})}
+    return f"omega{run['ratio']:g}_{run['elements']}e" + "".join(f"_{key}{value}" for key, value in settings.items())
+
+
+def step_run(wc):
+    """The run (config/studies.yaml) of a job of the rolling step study."""
+    runs = study_settings(wc, "rolling_step_study")[wc.table]["runs"]
+    return next(run for run in runs if run_label(run) == wc.run)
+
+
+def step_rows(wc):
+    """The one-row tables of every run and step of a table of the rolling step study, in the
+    order of config/studies.yaml (of equal load, mesh and step, the last one counts)."""
+    runs = study_settings(wc, "rolling_step_study")[wc.table]["runs"]
+    return [f"{RESULTS}/{wc.study_set}/work/{wc.table}/{run_label(run)}/step_{fraction:g}.csv"
+            for run in runs for fraction in run["fractions"]]
+
+
+def track_rows(wc, kind):
+    """The `kind` files (row, profile) of the track study's passes: per omega*, the short
+    track (`<half widths>b`), then the thesis' (`<length>mm`)."""
+    settings = study_settings(wc, "rolling_track_study")
+    tracks = [f"{settings['half_widths']:g}b", f"{settings['thesis_track_mm']:g}mm"]
+    return [f"{RESULTS}/{wc.study_set}/work/rolling_track_study/omega{ratio:g}_{track}_{kind}.csv"
+            for ratio in settings["ratios"] for track in tracks]
+

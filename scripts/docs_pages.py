@@ -10,7 +10,8 @@ and compare with what is committed:
 
 `snapshot()` and `refresh_stamps()` ask git for the commit (rule `docs`, rules/docs.smk);
 `render()` reads files only. `python scripts/docs_pages.py` rewrites the pages from the
-snapshots as committed; `snakemake --cores 2 docs` snapshots a finished run first.
+snapshots as committed; `snakemake --cores 2 docs` snapshots a finished run first, and
+`snakemake --cores 2 publish_studies` copies the studies' tables into benchmarks/ first.
 """
 from __future__ import annotations
 
@@ -437,6 +438,15 @@ def render(root: Path = ROOT) -> dict[str, str]:
 def write(root: Path = ROOT) -> None:
     for name, text in render(root).items():
         (root / name).write_text(text)
+
+
+def publish(files: list[str], root: Path = ROOT) -> None:
+    """The `publish_studies` rule: copy the studies' cited tables and figures into
+    benchmarks/, stamp those that changed and rewrite the pages."""
+    for source in map(Path, files):
+        shutil.copyfile(source, root / "benchmarks" / source.name)
+    refresh_stamps(root)
+    write(root)
 
 
 def refresh(validation_csv: Path, profile: str, run: list[str], root: Path = ROOT) -> None:

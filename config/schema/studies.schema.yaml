@@ -1,0 +1,99 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: runin studies (config/studies.yaml)
+type: object
+required: [studies, studies_quick]
+additionalProperties: false
+properties:
+  studies: {$ref: "#/$defs/set"}
+  studies_quick: {$ref: "#/$defs/set"}
+$defs:
+  ratios:
+    type: array
+    minItems: 1
+    items: {type: number, exclusiveMinimum: 0}
+    description: interference ratios omega*
+  set:
+    type: object
+    additionalProperties: false
+    properties:
+      solve_scaling:
+        type: object
+        minProperties: 1
+        description: label -> a scenario solved at several element sizes
+        additionalProperties:
+          type: object
+          required: [scenario, elements]
+          additionalProperties: false
+          properties:
+            scenario: {type: string}
+            overrides: {type: object, description: dotted keys of the scenario file -> values}
+            elements:
+              type: array
+              minItems: 1
+              items: {type: integer, minimum: 1}
+              description: elements per contact half width (radius), one solve each
+      rolling_steps:
+        type: object
+        required: [ratios, half_widths]
+        additionalProperties: false
+        properties:
+          ratios: {$ref: "#/$defs/ratios"}
+          half_widths: {type: number, exclusiveMinimum: 0, description: track length in contact half widths}
+      rolling_step_study:
+        type: object
+        minProperties: 1
+        description: table name -> its scenario and runs
+        propertyNames: {pattern: "^rolling_step_study[a-z0-9_]*$"}
+        additionalProperties:
+          type: object
+          required: [scenario, runs]
+          additionalProperties: false
+          properties:
+            scenario: {enum: [ch3_rolling_smooth, ch3_rolling_rough2d, ch3_ball_rough3d, ch3_jamari_mild_steel]}
+            runs:
+              type: array
+              minItems: 1
+              items:
+                type: object
+                required: [fractions]
+                additionalProperties: false
+                properties:
+                  ratio: {type: number, exclusiveMinimum: 0, description: "2D: interference ratio omega*"}
+                  elements: {type: integer, minimum: 1, description: "2D: elements per contact half width"}
+                  mesh: {type: object, description: "2D: further settings of the mesh block"}
+                  solver: {type: object, description: "2D: further settings of the solver block"}
+                  force: {type: number, exclusiveMinimum: 0, description: "3D: normal force [N]"}
+                  profile: {enum: [full, quick], description: "3D: the profile whose mesh rolls"}
+                  fractions:
+                    type: array
+                    minItems: 1
+                    items: {type: number, exclusiveMinimum: 0}
+                    description: rolling steps, fractions of the contact half width (3D radius)
+      rolling_track_study:
+        type: object
+        required: [ratios, half_widths, thesis_track_mm]
+        additionalProperties: false
+        properties:
+          ratios: {$ref: "#/$defs/ratios"}
+          half_widths: {type: number, exclusiveMinimum: 0, description: "the short track [contact half widths]"}
+          thesis_track_mm: {type: number, exclusiveMinimum: 0, description: "the thesis' track [mm]"}
+      rough_grid_study:
+        type: object
+        required: [scenario, points_per_pitch]
+        additionalProperties: false
+        properties:
+          scenario: {type: string}
+          points_per_pitch:
+            type: array
+            minItems: 1
+            items: {type: integer, minimum: 1}
+            description: grid points per asperity pitch, one whole wear loop each (the last the finest)
+      rolling_3d_steps:
+        type: object
+        required: [force, element_um, track_um, steps]
+        additionalProperties: false
+        properties:
+          force: {type: number, exclusiveMinimum: 0, description: "normal force [N]"}
+          element_um: {type: number, exclusiveMinimum: 0, description: "element size of the fine zone [um]"}
+          track_um: {type: number, exclusiveMinimum: 0, description: "track length [um]"}
+          steps: {type: integer, minimum: 1, description: rolling steps over the track}

@@ -1,0 +1,101 @@
+# The convergence, step and cost studies of rules/studies.smk (config/schema/studies.schema.yaml).
+# `snakemake --cores 2 studies` runs those under `studies:` into {results}/studies/: the
+# configurations whose rows the tables of benchmarks/ hold, which scenario files and
+# docs/performance.md cite; `snakemake --cores 2 publish_studies` copies the cited tables there.
+# `snakemake --cores 2 studies_quick` runs those under `studies_quick:`, tiny configurations
+# (smoke runs, tests), into {results}/studies_quick/. A study left out of a set does not run in it.
+studies:
+  # FreeFEM time per solve against DOFs: label -> scenario, dotted-key overrides of its file,
+  # and the elements per contact half width (radius) of each solve.
+  solve_scaling:
+    elastic (ch3_hertz_line):
+      scenario: ch3_hertz_line
+      elements: [4, 8, 12, 24, 48]
+    plastic (ch3_repeated_static, 1 cycle):
+      scenario: ch3_repeated_static
+      overrides: {load.passes: 1, solver.controls: [displacement]}
+      elements: [4, 8, 12, 24]
+    3D elastic (val_sphere_on_flat_3d):
+      scenario: val_sphere_on_flat_3d
+      elements: [4, 6, 9, 12, 16]
+    3D plastic (sphere, omega* = 4, 3 load steps):
+      scenario: val_sphere_on_flat_3d
+      overrides: {material.yield_stress: 500 MPa, material.hardening: none, material.E: 200 GPa, material.nu: 0.3,
+                  geometry.radius: 1 mm, load: {interference_ratio: 4}, solver.load_steps: 3, solver.unload_steps: 1}
+      elements: [3, 4, 5, 6]
+  # Seconds per rolling step of ch3_rolling_smooth at full resolution, one pass over a track of
+  # `half_widths` contact half widths at each omega*.
+  rolling_steps:
+    ratios: [9]
+    half_widths: 24
+  # Residual depth against the rolling step: table (benchmarks/<table>.csv) -> its scenario
+  # and runs. A run: the load (2D: omega* `ratio`; 3D: `force` [N]), the mesh (2D: `elements`
+  # per contact half width, the scenario's other mesh and solver settings, or those of `mesh:`
+  # and `solver:`; 3D: the mesh of `profile`) and the rolling steps (`fractions` of the contact
+  # half width, 3D: radius). One job per step; rows of equal load, mesh and step: the last run's.
+  rolling_step_study:
+    rolling_step_study:
+      scenario: ch3_rolling_smooth
+      runs:
+        - {ratio: 9, elements: 6, mesh: {grading: 0.1}, solver: {tolerance: 1.0e-9},
+           fractions: [0.5, 0.25, 0.125, 0.0625]}
+        - {ratio: 9, elements: 4, mesh: {grading: 0.1}, solver: {tolerance: 1.0e-9}, fractions: [0.0625, 0.03125]}
+        - {ratio: 9, elements: 4, fractions: [0.0625, 0.03125]}
+        - {ratio: 9, elements: 3, mesh: {grading: 0.1}, solver: {tolerance: 1.0e-9},
+           fractions: [0.5, 0.25, 0.125, 0.0625, 0.03125]}
+    rolling_step_study_rough2d:
+      scenario: ch3_rolling_rough2d
+      runs:
+        - {ratio: 9, elements: 12, fractions: [0.25, 0.125]}
+        - {ratio: 9, elements: 6, fractions: [0.5, 0.25, 0.125, 0.0625, 0.03125]}
+        - {ratio: 9, elements: 4, fractions: [0.5, 0.25, 0.125, 0.0625, 0.03125]}
+        - {ratio: 3, elements: 6, fractions: [0.5, 0.25, 0.125]}
+    rolling_step_study_rough3d:
+      scenario: ch3_ball_rough3d
+      runs:
+        - {force: 5, profile: full, fractions: [0.25, 0.125]}
+    rolling_step_study_jamari:
+      scenario: ch3_jamari_mild_steel
+      runs:
+        - {force: 2.5, profile: full, fractions: [0.25, 0.125]}
+  # Track length of ch3_rolling_smooth at the quick profile: one pass at each omega* over
+  # `half_widths` contact half widths and over the thesis' `thesis_track_mm` [mm].
+  rolling_track_study:
+    ratios: [3, 6, 9]
+    half_widths: 30
+    thesis_track_mm: 15
+  # The rough ball's Tamaas loop at each number of grid points per asperity pitch.
+  rough_grid_study:
+    scenario: ch5_rough_artificial
+    points_per_pitch: [6, 12, 24]
+  # One 3D rolling pass on contact3d.edp: force [N], element size [um], track [um], rolling steps.
+  rolling_3d_steps:
+    force: 5
+    element_um: 5
+    track_um: 100
+    steps: 10
+studies_quick:
+  solve_scaling:
+    elastic (ch3_hertz_line):
+      scenario: ch3_hertz_line
+      elements: [4, 8]
+  rolling_steps:
+    ratios: [9]
+    half_widths: 1
+  rolling_step_study:
+    rolling_step_study_rough2d:
+      scenario: ch3_rolling_rough2d
+      runs:
+        - {ratio: 9, elements: 3, fractions: [1.0, 0.5]}
+  rolling_track_study:
+    ratios: [9]
+    half_widths: 2
+    thesis_track_mm: 1
+  rough_grid_study:
+    scenario: ch5_rough_artificial
+    points_per_pitch: [4, 6]
+  rolling_3d_steps:
+    force: 0.5
+    element_um: 20
+    track_um: 40
+    steps: 2

@@ -1,0 +1,182 @@
+# The convergence, step and cost studies that scenario files and docs/performance.md cite
+# (config/studies.yaml, scripts/studies/). Targets, not part of `all`:
+#   snakemake --cores 2 studies          every study into {RESULTS}/studies/
+#   snakemake --cores 2 studies_quick    tiny configurations into {RESULTS}/studies_quick/
+#   snakemake --cores 2 publish_studies  the cited tables and figures into benchmarks/
+# The rolling step and track studies run one job per rolled pass, two at a time on 2 cores;
+# the others run their solves one after another in one job, so that no second solve of their
+# own shares the machine with a timed one.
+
+
+wildcard_constraints:
+    study_set="|".join(STUDIES),
+    table=step_tables(),
+
+
+rule solve_scaling:
+    input:
+        scenarios=lambda wc: sorted({f"config/scenarios/{case['scenario']}.yaml"
+                                     for case in study_settings(wc, "solve_scaling").values()}),
+        code=code("scripts/studies/solve_scaling.py"),
+    output:
+        table=f"{RESULTS}/{{study_set}}/solve_scaling.csv",
+        figure=f"{RESULTS}/{{study_set}}/solve_scaling.png",
+    params:
+        cases=lambda wc: study_settings(wc, "solve_scaling"),
+    threads: 1
+    resources:
+        mem_mb=4000,
+        runtime=60,
+    script:
+        "../scripts/studies/solve_scaling.py"
+
+
+rule rolling_steps:
+    input:
+        scenario="config/scenarios/ch3_rolling_smooth.yaml",
+        code=code("scripts/studies/rolling_steps.py"),
+    output:
+        table=f"{RESULTS}/{{study_set}}/rolling_steps.csv",
+    params:
+        study=lambda wc: study_settings(wc, "rolling_steps"),
+    threads: 1
+    resources:
+        mem_mb=4000,
+        runtime=60,
+    script:
+        "../scripts/studies/rolling_steps.py"
+
+
+rule rolling_step_row:
+    input:
+        scenario=lambda wc: f"config/scenarios/{study_settings(wc, 'rolling_step_study')[wc.table]['scenario']}.yaml",
+        code=code("scripts/studies/rolling_step_study.py"),
+    output:
+        row=f"{RESULTS}/{{study_set}}/work/{{table}}/{{run}}/step_{{fraction}}.csv",
+    params:
+        scenario=lambda wc: study_settings(wc, "rolling_step_study")[wc.table]["scenario"],
+        run=step_run,
+    wildcard_constraints:
+        fraction=r"[0-9.e-]+",
+    threads: 1
+    resources:
+        mem_mb=6000,
+        runtime=90,
+    script:
+        "../scripts/studies/rolling_step_study.py"
+
+
+rule rolling_step_study:
+    input:
+        rows=step_rows,
+        code=code("scripts/studies/rolling_step_study.py"),
+    output:
+        table=f"{RESULTS}/{{study_set}}/{{table}}.csv",
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    script:
+        "../scripts/studies/rolling_step_study.py"
+
+
+rule rolling_track_row:
+    input:
+        scenario="config/scenarios/ch3_rolling_smooth.yaml",
+        code=code("scripts/studies/rolling_track_study.py"),
+    output:
+        row=f"{RESULTS}/{{study_set}}/work/rolling_track_study/omega{{ratio}}_{{track}}_row.csv",
+        profile=f"{RESULTS}/{{study_set}}/work/rolling_track_study/omega{{ratio}}_{{track}}_profile.csv",
+    params:
+        half_widths=lambda wc: study_settings(wc, "rolling_track_study")["half_widths"],
+        track_mm=lambda wc: float(wc.track.removesuffix("mm")) if wc.track.endswith("mm") else None,
+    wildcard_constraints:
+        ratio=r"[0-9.]+",
+        track=r"[0-9.]+(b|mm)",
+    threads: 1
+    resources:
+        mem_mb=4000,
+        runtime=60,
+    script:
+        "../scripts/studies/rolling_track_study.py"
+
+
+rule rolling_track_study:
+    input:
+        rows=lambda wc: track_rows(wc, "row"),
+        profiles=lambda wc: track_rows(wc, "profile"),
+        code=code("scripts/studies/rolling_track_study.py"),
+    output:
+        table=f"{RESULTS}/{{study_set}}/rolling_track_study.csv",
+        profiles=f"{RESULTS}/{{study_set}}/rolling_track_profiles.csv",
+    params:
+        half_widths=lambda wc: study_settings(wc, "rolling_track_study")["half_widths"],
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    script:
+        "../scripts/studies/rolling_track_study.py"
+
+
+rule rough_grid_study:
+    input:
+        scenario=lambda wc: f"config/scenarios/{study_settings(wc, 'rough_grid_study')['scenario']}.yaml",
+        code=code("scripts/studies/rough_grid_study.py"),
+    output:
+        table=f"{RESULTS}/{{study_set}}/rough_grid_study.csv",
+    params:
+        study=lambda wc: study_settings(wc, "rough_grid_study"),
+    threads: 1
+    resources:
+        mem_mb=8000,
+        runtime=60,
+    script:
+        "../scripts/studies/rough_grid_study.py"
+
+
+rule rolling_3d_steps:
+    input:
+        code=code("scripts/studies/rolling_3d_steps.py"),
+    output:
+        table=f"{RESULTS}/{{study_set}}/rolling_3d_steps.csv",
+        steps=f"{RESULTS}/{{study_set}}/rolling_3d_steps_steps.tsv",
+    params:
+        study=lambda wc: study_settings(wc, "rolling_3d_steps"),
+    threads: 1
+    resources:
+        mem_mb=8000,
+        runtime=120,
+    script:
+        "../scripts/studies/rolling_3d_steps.py"
+
+
+rule studies:
+    input:
+        study_outputs("studies"),
+
+
+rule studies_quick:
+    input:
+        study_outputs("studies_quick"),
+
+
+rule publish_studies:
+    """Runs the studies (those out of date), copies the tables and figures that the scenario
+    files and docs/performance.md cite into benchmarks/, where they are committed, stamps
+    those that changed and rewrites the pages (docs_pages.publish)."""
+    input:
+        published_studies,
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    run:
+        from docs_pages import publish
+
+        publish(input, ROOT)
+
+
+# It writes into the working copy: never submitted to a cluster.
+localrules:
+    publish_studies,
