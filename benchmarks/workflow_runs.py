@@ -6,14 +6,17 @@ rolling-sliding scenarios is a solver of its own: the overhead share leaves it o
 FreeFEM (orchestration, Python start-up, meshing, wear updates are what remains).
 
 Each profile runs from scratch (`snakemake --cores 2` on the default scenarios into a fresh
-temporary results folder). Job time is the sum of the scenarios' runtimes (summary.json)
-and of the model checks; FreeFEM time likewise. Writes benchmarks/workflow_runs.csv and,
-per scenario, benchmarks/scenario_timings_<profile>.csv.
+temporary results folder), then the run's `scenario_timings` target (rules/studies.smk).
+Job time is the sum of the scenarios' runtimes (summary.json) and of the model checks;
+FreeFEM time likewise. Writes benchmarks/workflow_runs.csv and, per scenario,
+benchmarks/scenario_timings_<profile>.csv. A script, not a target: it times whole runs of
+the workflow from outside.
 
 Usage: .venv/bin/python benchmarks/workflow_runs.py [quick] [full] [--keep DIR]
 (--keep: the results of each profile stay in DIR/<profile>, for the figures of docs/figures/.)
 """
 import json
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -23,24 +26,30 @@ from pathlib import Path
 import pandas as pd
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "benchmarks"))
-import scenario_timings  # noqa: E402
 
 WALL_TARGET_S = {"full": 2 * 3600.0, "quick": 5 * 60.0}
 OUTSIDE_TARGET = 0.15  # of the job time, full run
+
+
+def snakemake(profile: str, results: Path, *targets: str) -> None:
+    """Run the workflow at `profile` into `results` (its default target, or `targets`)."""
+    done = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "2", "-q", "rules", "--config",
+                           f"profile={profile}", f"results={results}", *targets], cwd=ROOT, stdin=subprocess.DEVNULL,
+                          capture_output=True, text=True)
+    if done.returncode != 0:
+        raise SystemExit(f"the {profile} run failed:\n{done.stderr[-3000:]}")
 
 
 def run(profile: str, keep: Path | None = None) -> dict:
     with tempfile.TemporaryDirectory() as folder:
         results = keep / profile if keep else Path(folder) / "results"
         start = time.perf_counter()
-        done = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "2", "-q", "rules", "--config",
-                               f"profile={profile}", f"results={results}"], cwd=ROOT, stdin=subprocess.DEVNULL,
-                              capture_output=True, text=True)
+        snakemake(profile, results)
         wall = time.perf_counter() - start
-        if done.returncode != 0:
-            raise SystemExit(f"the {profile} run failed:\n{done.stderr[-3000:]}")
-        table = scenario_timings.main(results, ROOT / "benchmarks" / f"scenario_timings_{profile}.csv")
+        snakemake(profile, results, "scenario_timings")
+        timings = ROOT / "benchmarks" / f"scenario_timings_{profile}.csv"
+        shutil.copyfile(results / "scenario_timings.csv", timings)
+        table = pd.read_csv(timings)
         runtime = results / "model_checks_runtime.json"  # the full profile's model checks
         checks = json.loads(runtime.read_text()) if runtime.exists() else {"total": 0.0, "freefem": 0.0}
     job = table["total_s"].sum() + checks["total"]

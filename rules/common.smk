@@ -246,3 +246,7 @@ def track_rows(wc, kind):
     return [f"{RESULTS}/{wc.study_set}/work/rolling_track_study/omega{ratio:g}_{track}_{kind}.csv"
             for ratio in settings["ratios"] for track in tracks]
 
+
+def friction_summaries():
+    """The friction solves' summaries of the run's sliding-wear scenarios with friction."""
+    return [f"{RESULTS}/{name}/friction.json" for name in RUN if family(name) == "sliding_wear" and has_friction(name)]

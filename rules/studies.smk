@@ -5,7 +5,8 @@
 #   snakemake --cores 2 publish_studies  the cited tables and figures into benchmarks/
 # The rolling step and track studies run one job per rolled pass, two at a time on 2 cores;
 # the others run their solves one after another in one job, so that no second solve of their
-# own shares the machine with a timed one.
+# own shares the machine with a timed one. And the wall times of a finished run's scenarios
+# (scenario_timings), a target of its own too.
 
 
 wildcard_constraints:
@@ -175,6 +176,23 @@ rule publish_studies:
         from docs_pages import publish
 
         publish(input, ROOT)
+
+
+rule scenario_timings:
+    """`snakemake --cores 2 scenario_timings` with the --config of a finished run: the wall
+    times of its scenarios (Snakemake would bring out-of-date results up to date first)."""
+    input:
+        summaries=expand(f"{RESULTS}/{{name}}/summary.json", name=RUN),
+        frictions=friction_summaries(),
+        code=code("scripts/studies/scenario_timings.py"),
+    output:
+        table=f"{RESULTS}/scenario_timings.csv",
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    script:
+        "../scripts/studies/scenario_timings.py"
 
 
 # It writes into the working copy: never submitted to a cluster.

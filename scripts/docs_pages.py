@@ -49,22 +49,23 @@ BENCHMARKS = {
     "scenario_timings_full.csv": ("Run times", "Scenarios of the default run, full profile",
                                   "job time per scenario in that run, two jobs at a time (sweep members and the "
                                   "friction solves summed into their scenario)",
-                                  "`benchmarks/workflow_runs.py full` (through `benchmarks/scenario_timings.py`)"),
+                                  "`benchmarks/workflow_runs.py full` (through rule `scenario_timings`)"),
     "scenario_timings_quick.csv": ("Run times", "Scenarios of the default run, quick profile",
                                    "as above, at the quick profile (no model checks)",
                                    "`benchmarks/workflow_runs.py quick`"),
     "scenario_timings.csv": ("Run times", "Scenarios of an earlier default run, full profile",
-                             "as above, from an earlier results folder", "`benchmarks/scenario_timings.py results`"),
+                             "as above, from an earlier results folder",
+                             "`snakemake --cores 2 scenario_timings` after that run"),
     "rolling_smooth_full_timings.csv": ("Run times", "`ch3_rolling_smooth`, full profile",
                                         "the thesis' 15 mm track, three passes at each interference, 2 cores",
-                                        "`snakemake --cores 2 --config \"run=[ch3_rolling_smooth]\"`, then "
-                                        "`benchmarks/scenario_timings.py`"),
+                                        "`snakemake --cores 2 --config \"run=[ch3_rolling_smooth]\" "
+                                        "scenario_timings` (`results/scenario_timings.csv`)"),
     "rolling_smooth_quick_timings.csv": ("Run times", "`ch3_rolling_smooth`, quick profile",
                                          "as above, at the quick profile", "the same with `profile=quick`"),
     "rolling_3d_full_timings.csv": ("Run times", "`ch3_ball_rough3d`, full profile",
                                     "three loads, three passes each, 2 cores",
-                                    "`snakemake --cores 2 --config \"run=[ch3_ball_rough3d]\"`, then "
-                                    "`benchmarks/scenario_timings.py`"),
+                                    "`snakemake --cores 2 --config \"run=[ch3_ball_rough3d]\" "
+                                    "scenario_timings` (`results/scenario_timings.csv`)"),
     "rolling_3d_quick_timings.csv": ("Run times", "`ch3_ball_rough3d`, quick profile",
                                      "as above, at the quick profile", "the same with `profile=quick`"),
     "solve_scaling.csv": ("Solver cost", "FreeFEM time against DOFs",
