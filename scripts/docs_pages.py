@@ -40,6 +40,8 @@ MEASURED = ("benchmarks/*.csv", "benchmarks/*.png", "docs/figures/*.png")
 TIMINGS = ("benchmarks/scenario_timings_full.csv", "benchmarks/rolling_smooth_full_timings.csv",
            "benchmarks/rolling_3d_full_timings.csv")
 
+#: What produced a study's table: its rule of rules/studies.smk, run by the studies targets.
+STUDIES = "rule `{}` of `snakemake --cores 2 studies` (`config/studies.yaml`; `publish_studies` copies it here)"
 # name -> (section, title, what it measures, what produced it)
 BENCHMARKS = {
     "workflow_runs.csv": ("Run times", "Whole workflow runs",
@@ -70,35 +72,34 @@ BENCHMARKS = {
                                      "as above, at the quick profile", "the same with `profile=quick`"),
     "solve_scaling.csv": ("Solver cost", "FreeFEM time against DOFs",
                           "one solve of the 2D and 3D solvers at several element sizes, elastic and plastic, "
-                          "with the fitted exponent of t ~ DOFs^n", "`benchmarks/solve_scaling.py`"),
+                          "with the fitted exponent of t ~ DOFs^n", STUDIES.format("solve_scaling")),
     "rolling_steps.csv": ("Solver cost", "A rolling step of `ch3_rolling_smooth`",
                           "seconds per rolling step and where they go (the solver's own profile)",
-                          "`benchmarks/rolling_steps.py`"),
+                          STUDIES.format("rolling_steps")),
     "rolling_step_study.csv": ("Convergence studies", "Rolling step, smooth track",
                                "`ch3_rolling_smooth` at omega* = 9, one pass over 40 b: residual depth against "
                                "the rolling step and mesh, with the change when the step is halved",
-                               "`benchmarks/rolling_step_study.py [--elements N]`"),
+                               STUDIES.format("rolling_step_study")),
     "rolling_step_study_rough2d.csv": ("Convergence studies", "Rolling step, asperity row",
                                        "`ch3_rolling_rough2d`, one pass over one pitch",
-                                       "`benchmarks/rolling_step_study.py --scenario ch3_rolling_rough2d`"),
+                                       STUDIES.format("rolling_step_study")),
     "rolling_step_study_rough3d.csv": ("Convergence studies", "Rolling step, 3D rough strip",
                                        "`ch3_ball_rough3d` at 5 N, one pass, full resolution",
-                                       "`benchmarks/rolling_step_study.py --scenario ch3_ball_rough3d`"),
+                                       STUDIES.format("rolling_step_study")),
     "rolling_step_study_jamari.csv": ("Convergence studies", "Rolling step, Jamari's mild steel",
                                       "`ch3_jamari_mild_steel` at 2.5 N, one pass, full resolution",
-                                      "`benchmarks/rolling_step_study.py --scenario ch3_jamari_mild_steel "
-                                      "--force 2.5`"),
+                                      STUDIES.format("rolling_step_study")),
     "rolling_track_study.csv": ("Convergence studies", "Track length of `ch3_rolling_smooth`",
                                 "one pass on a 30 b track and on the thesis' 15 mm (quick profile, the thesis' "
                                 "10 x 20 mm block): residual depth of the middle and along it",
-                                "`benchmarks/rolling_track_study.py`"),
+                                STUDIES.format("rolling_track_study")),
     "rolling_track_profiles.csv": ("Convergence studies", "Residual sinking along the tracks",
                                    "the profiles of the track length study, summarised per track",
-                                   "`benchmarks/rolling_track_study.py`"),
+                                   STUDIES.format("rolling_track_study")),
     "rough_grid_study.csv": ("Convergence studies", "Grid of the rough ball",
                              "`ch5_rough_artificial` on Tamaas at 6, 12 and 24 points per pitch, the whole "
                              "2500-revolution loop, with the change against the finest",
-                             "`benchmarks/rough_grid_study.py`"),
+                             STUDIES.format("rough_grid_study")),
 }
 FIGURES = {
     "ch3_hertz_line_mesh_study.png": "mesh study of `ch3_hertz_line`",
