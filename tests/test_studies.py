@@ -1,0 +1,80 @@
+"""The studies are workflow targets (rules/studies.smk, config/studies.yaml, scripts/studies/):
+`studies` and `studies_quick` plan every study rule, `publish_studies` copies only the cited
+tables, and the quick set's solve scaling runs for real."""
+import re
+import subprocess
+import sys
+
+import pandas as pd
+import pytest
+import yaml
+
+from conftest import ROOT
+
+STUDY_RULES = {"solve_scaling", "rolling_steps", "rolling_step_row", "rolling_step_study", "rolling_track_row",
+               "rolling_track_study", "rough_grid_study", "rolling_3d_steps"}
+#: The files of benchmarks/ that the studies produce (the others: whole-run timings).
+PUBLISHED = {"solve_scaling.csv", "solve_scaling.png", "rolling_steps.csv", "rolling_step_study.csv",
+             "rolling_step_study_rough2d.csv", "rolling_step_study_rough3d.csv", "rolling_step_study_jamari.csv",
+             "rolling_track_study.csv", "rolling_track_profiles.csv", "rough_grid_study.csv"}
+
+
+def snakemake(results, *args):
+    """Snakemake on `args` with a small run list (the studies do not depend on it)."""
+    command = [sys.executable, "-m", "snakemake", "--cores", "2", "--nolock", *args, "--config", "profile=quick",
+               f"results={results}", "run=[ch3_hertz_line]"]
+    done = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, stdin=subprocess.DEVNULL)
+    assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
+    return done.stdout + done.stderr
+
+
+def planned(text):
+    """Rule -> job count of a dry run's job stats."""
+    stats = text[text.index("Job stats:"):]
+    return {rule: int(count) for rule, count in re.findall(r"^(\w+)\s+(\d+)$", stats, re.M) if rule != "total"}
+
+
+@pytest.fixture(scope="module")
+def dry_run(tmp_path_factory):
+    """One dry run of the three targets (one parse of the workflow): its text and results folder."""
+    results = tmp_path_factory.mktemp("studies")
+    return snakemake(results, "-n", "studies", "studies_quick", "publish_studies"), results
+
+
+def test_studies_targets_plan_every_study(dry_run):
+    jobs = planned(dry_run[0])
+    assert set(jobs) == STUDY_RULES | {"studies", "studies_quick", "publish_studies"}
+    sets = yaml.safe_load((ROOT / "config" / "studies.yaml").read_text())
+    assert set(sets["studies"]) == set(sets["studies_quick"])  # the quick set has every study
+    tables = [t for studies in sets.values() for t in studies["rolling_step_study"].values()]
+    assert jobs["rolling_step_row"] == sum(len(run["fractions"]) for t in tables for run in t["runs"])
+    assert jobs["rolling_step_study"] == len(tables)
+    assert jobs["rolling_track_row"] == sum(2 * len(studies["rolling_track_study"]["ratios"])
+                                            for studies in sets.values())
+    assert jobs["solve_scaling"] == jobs["rough_grid_study"] == jobs["rolling_3d_steps"] == 2
+
+
+def test_publish_copies_the_cited_tables_only(dry_run):
+    text, results = dry_run
+    inputs = re.search(r"rule publish_studies:\n\s+input: (.*)", text).group(1).split(", ")
+    assert {name.rsplit("/", 1)[-1] for name in inputs} == PUBLISHED
+    assert all(name.startswith(f"{results}/studies/") for name in inputs)
+    assert PUBLISHED <= {path.name for path in (ROOT / "benchmarks").iterdir()}
+
+
+def test_no_script_tweaks_the_import_path():
+    for path in [*(ROOT / "benchmarks").glob("*.py"), *(ROOT / "scripts" / "studies").glob("*.py")]:
+        assert "sys.path" not in path.read_text(), path.name
+
+
+@pytest.mark.slow
+def test_quick_solve_scaling_runs(tmp_path):
+    """Two small solves of ch3_hertz_line: the table of benchmarks/solve_scaling.csv and its figure."""
+    table = tmp_path / "studies_quick" / "solve_scaling.csv"
+    snakemake(tmp_path, str(table))
+    found = pd.read_csv(table)
+    assert list(found.columns) == list(pd.read_csv(ROOT / "benchmarks" / "solve_scaling.csv").columns)
+    assert list(found["elements_per_contact"]) == [4, 8]
+    assert found["dofs"].is_monotonic_increasing and (found["freefem_s"] > 0).all()
+    assert (found["load_steps"] == 2).all()
+    assert (tmp_path / "studies_quick" / "solve_scaling.png").stat().st_size > 0
