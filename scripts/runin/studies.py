@@ -1,14 +1,8 @@
-#!/usr/bin/env python3
-"""Wall time per rolling increment of ch3_rolling_smooth at full resolution, and where it
-goes (return map with internal forces, tangent assembly, factorisations and solves).
+"""What the rolling studies share (rules/studies.smk, scripts/studies/): a shipped rolling
+scenario with its load, mesh or solver changed, resolved for one pass, and that pass rolled
+in a scratch folder."""
+from __future__ import annotations
 
-Rolls each chosen omega* over a track of `half_widths` contact half widths (default 24), one
-pass, and writes benchmarks/rolling_steps.csv: DOFs, rolling steps, seconds per rolling
-step, Newton iterations, and the solver's own CPU profile (solver_profile.txt).
-
-Usage: .venv/bin/python benchmarks/rolling_steps.py [omega* ...]
-"""
-import sys
 import tempfile
 import time
 from pathlib import Path
@@ -16,14 +10,12 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "scripts"))
+from runin import histories
+from runin.models.rolling import solve as rolling
+from runin.resolve import resolve
+from runin.solver_io import Control
 
-from runin import histories, rolling  # noqa: E402
-from runin.resolve import resolve  # noqa: E402
-from runin.solver_io import Control  # noqa: E402
-
-HALF_WIDTHS = 24
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def shipped(name: str) -> dict:
@@ -65,28 +57,6 @@ def roll_pass(case: dict, derived: dict) -> tuple[dict, pd.DataFrame, pd.DataFra
         return first, steps, surface, histories.read_info(run)["ndof"], wall
 
 
-def measure(ratio: float) -> dict:
-    case, derived = smooth_case(ratio, HALF_WIDTHS)
-    with tempfile.TemporaryDirectory() as folder:
-        run = Path(folder)
-        timing = rolling.solve(case, derived, run, run / "freefem.log")
-        steps = pd.read_csv(run / "steps.tsv", sep="\t")
-        profile = histories.read_solver_profile(run)
-        info = histories.read_info(run)
-    moving = steps[(steps["control"] != 2) & (steps["counterface_x_mm"] != steps["counterface_x_mm"].iloc[0])]
-    row = {"interference_ratio": ratio, "dofs": info["ndof"], "rolling_steps": len(moving),
-           "seconds_per_rolling_step": moving["seconds"].mean(), "max_seconds_per_step": moving["seconds"].max(),
-           "newton_iterations_per_step": moving["iterations"].mean(), "freefem_s": timing["freefem"]}
-    row.update(profile)
-    return row
-
-
-def main(ratios: list[float]) -> None:
-    table = pd.DataFrame([measure(r) for r in ratios])
-    table.to_csv(ROOT / "benchmarks" / "rolling_steps.csv", index=False)
-    with pd.option_context("display.width", 200, "display.precision", 3):
-        print(table.to_string(index=False))
-
-
-if __name__ == "__main__":
-    main([float(r) for r in sys.argv[1:]] or [1.0, 9.0])
+def rows(files: list[str]) -> pd.DataFrame:
+    """The one-row tables of a study's jobs, in the order given."""
+    return pd.concat([pd.read_csv(file) for file in files], ignore_index=True)
