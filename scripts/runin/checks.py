@@ -324,7 +324,7 @@ def solid_vs_axisymmetric(workdir: Path) -> list[dict]:
     """A rigid sphere (R 1 mm) pressed into an elastic-perfectly plastic flat to omega* = 4
     and lifted: the 3D solver (the same plasticity and contact includes on tetrahedra)
     against the axisymmetric one, coarse meshes (4 elements per contact radius)."""
-    from . import summary
+    from .models.static_contact.metrics import static_metrics
 
     results = {}
     for dimension in ("axisymmetric", "3d"):
@@ -333,7 +333,7 @@ def solid_vs_axisymmetric(workdir: Path) -> list[dict]:
                "material": {"E": "200 GPa", "nu": 0.3, "yield_stress": "500 MPa", "hardening": "none"},
                "load": {"interference_ratio": 4}, "mesh": {"elements_per_contact": 4},
                "solver": {"load_steps": 3, "unload_steps": 1}}
-        results[dimension] = summary.static_metrics(*solved_history("sphere_" + dimension, raw, workdir / dimension))
+        results[dimension] = static_metrics(*solved_history("sphere_" + dimension, raw, workdir / dimension))
     axi, solid = results["axisymmetric"], results["3d"]
     source = "the axisymmetric solver (contact2d.edp), same case"
     return [comparison("3D vs axisymmetric, omega* = 4", label, solid[key], axi[key], source, 0.05)
