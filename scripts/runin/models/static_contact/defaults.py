@@ -16,10 +16,29 @@ from ...scenario import (
 
 
 def defaults(name: str, case: dict, profile: str) -> dict:
-    """Defaults of a static_contact scenario; returns the derived analytic values (solver units)."""
+    """Defaults of a static_contact scenario; returns the derived analytic values (solver units).
+
+    One step each: the body's kind (check_geometry), its material (elastic_plastic_body), the
+    load and the contact size it gives (contact_estimate), the fine zone's mesh (mesh_sizes),
+    the block around it (block_size), the load program (solver_steps)."""
     if case["model"] == "static_contact" and is_rough(case):
         raise ScenarioError(name, "roughness", case["roughness"],
                             "not implemented in this version: static_contact presses smooth bodies")
+    check_geometry(name, case)
+    table, tail_slope, E_star = elastic_plastic_body(name, case)
+    derived, size, overlap = contact_estimate(name, case, E_star)
+    res, plastic = PROFILES[profile], table is not None
+    mesh_sizes(case, res, size, overlap, plastic)
+    block_size(name, case)
+    solver_steps(case, res, plastic)
+    derived["hardening_table"] = table
+    derived["hardening_tail_slope"] = tail_slope
+    return derived
+
+
+def check_geometry(name: str, case: dict) -> None:
+    """The dimension, the body kind it allows (a cylinder in plane strain, a sphere
+    axisymmetric or in 3D, a flat-ended pin in 2D) and its radius."""
     dimension = case.get("dimension")
     geometry = case["geometry"]
     kind = geometry["kind"]
@@ -31,31 +50,38 @@ def defaults(name: str, case: dict, profile: str) -> dict:
         raise ScenarioError(name, "geometry.kind", kind, f"expected one of {sorted(allowed[dimension])} in {dimension}")
     if "radius" not in geometry:
         raise ScenarioError(name, "geometry.radius", None, "required key is missing (a length, e.g. '4.76 mm')")
-    R = geometry["radius"]
-    material = case["material"]
-    nu = material["nu"]
+
+
+def elastic_plastic_body(name: str, case: dict) -> tuple[list[list[float]] | None, float | None, float]:
+    """The body's yield curve (scenario.hardening_table: [[plastic strain, stress MPa], ...],
+    None for an elastic body), its slope past the last row [MPa] and the contact modulus E*
+    [MPa], into which an elastic counterface folds (elastic bodies only)."""
     yield_curve = hardening_table(name, case)
     table = yield_curve[0] if yield_curve else None
+    tail_slope = yield_curve[1] if yield_curve else None
     E_star = contact_modulus(name, case)
     if isinstance(case["counterface"], dict) and table is not None:
         raise ScenarioError(name, "counterface", case["counterface"],
                             "an elastic counterface is folded into the contact modulus, which holds for "
                             "elastic bodies only: use 'rigid' with a plastic body")
-    line = dimension == "plane_strain"
+    return table, tail_slope, E_star
+
+
+def contact_estimate(name: str, case: dict, E_star: float) -> tuple[dict, float, float]:
+    """The load (exactly one of normal_force, interference, interference_ratio; a ratio
+    becomes an interference of omega_c) and the contact it gives: the derived moduli [MPa],
+    the critical state of first yield (critical_state), the Hertz contact of a force (line:
+    half width b, Johnson 1985 eq. 4.43-4.44; point: radius a, eq. 4.22-4.23) or the estimate of
+    an interference delta (line: 0.7 of the geometric overlap sqrt(2 R delta); point:
+    sqrt(R delta)). Returns derived, the contact size estimate and the geometric overlap [mm]."""
+    geometry, nu = case["geometry"], case["material"]["nu"]
+    R, line = geometry["radius"], case["dimension"] == "plane_strain"
     load = case.setdefault("load", {})
     given = [k for k in ("normal_force", "interference", "interference_ratio") if k in load]
     if len(given) != 1:
         raise ScenarioError(name, "load", load, "expected exactly one of normal_force, interference, interference_ratio")
     derived = {"contact_modulus": E_star, "body_modulus": E_star * (1.0 - nu**2)}
-    if material.get("yield_stress") is not None:
-        Y = material["yield_stress"]
-        if line:
-            green = analytic.green_line_critical(R, E_star, nu, Y)
-            derived.update(critical_interference=green.interference, critical_half_width=green.half_width,
-                           critical_force=green.force_per_length)
-        else:
-            ke = analytic.kogut_etsion_critical(R, E_star, nu, Y)
-            derived.update(critical_interference=ke.interference, critical_force=ke.force)
+    derived.update(critical_state(case, R, E_star, nu, line))
     if "interference_ratio" in load:
         if "critical_interference" not in derived:
             raise ScenarioError(name, "load.interference_ratio", load["interference_ratio"],
@@ -79,17 +105,46 @@ def defaults(name: str, case: dict, profile: str) -> dict:
         size = 0.7 * overlap if line else math.sqrt(R * delta)
     derived["contact_size_estimate"] = size
     load.setdefault("passes", 1)
+    return derived, size, overlap
 
-    res = PROFILES[profile]
+
+def critical_state(case: dict, R: float, E_star: float, nu: float, line: bool) -> dict:
+    """The state of first yield of a body with a yield stress Y [MPa], none of an elastic one:
+    a line contact's critical interference omega_c and half width b_c [mm] and force per
+    length [N/mm] (Green, thesis eq. 3.1-3.2); a point contact's omega_c [mm] and force [N]
+    (Kogut & Etsion)."""
+    Y = case["material"].get("yield_stress")
+    if Y is None:
+        return {}
+    if line:
+        green = analytic.green_line_critical(R, E_star, nu, Y)
+        return {"critical_interference": green.interference, "critical_half_width": green.half_width,
+                "critical_force": green.force_per_length}
+    ke = analytic.kogut_etsion_critical(R, E_star, nu, Y)
+    return {"critical_interference": ke.interference, "critical_force": ke.force}
+
+
+def mesh_sizes(case: dict, res: dict, size: float, overlap: float, plastic: bool) -> None:
+    """The fine zone [mm]: elements_per_contact over the contact size estimate, 1.3 times it
+    (a plastic body: 1.3 times the geometric overlap where wider) to each side and as deep;
+    graded slowly under a plastic body, whose plastic zone reaches about three contact half
+    widths deep (omega* = 9)."""
     mesh = case.setdefault("mesh", {})
     n = mesh.setdefault("elements_per_contact", res["elements_per_contact"])
     mesh.setdefault("contact_size", size / n)
-    mesh.setdefault("zone_half_width", 1.3 * max(size, overlap if table is not None else size))
+    mesh.setdefault("zone_half_width", 1.3 * max(size, overlap if plastic else size))
     mesh.setdefault("zone_depth", mesh["zone_half_width"])
-    # Plastic zones reach about three contact half widths deep (omega* = 9): grade slowly.
-    mesh.setdefault("grading", 0.1 if table is not None else 0.3)
+    mesh.setdefault("grading", 0.1 if plastic else 0.3)  # plastic zones reach deep: grade slowly
+
+
+def block_size(name: str, case: dict) -> None:
+    """The block [mm]: 40 zone half widths wide and deep (a pin: its width and radius where
+    smaller; 3D: a quarter block, three quarters of that), wider than the fine zone, and
+    its coarse element size, an eighth of its half width or depth."""
+    geometry, mesh, dimension = case["geometry"], case["mesh"], case["dimension"]
+    line, R = dimension == "plane_strain", geometry["radius"]
     span = 40.0 * mesh["zone_half_width"]
-    if kind == "pin_on_flat":
+    if geometry["kind"] == "pin_on_flat":
         geometry.setdefault("width", min(span, 0.5 * R) * (1 if dimension == "axisymmetric" else 2))
         geometry.setdefault("depth", min(span, R))
     else:
@@ -103,19 +158,21 @@ def defaults(name: str, case: dict, profile: str) -> dict:
                             f"expected a body wider than the contact zone ({mesh['zone_half_width']:.4g} mm each side)")
     mesh.setdefault("far_size", min(half_width, geometry["depth"]) / 8.0)
 
+
+def solver_steps(case: dict, res: dict, plastic: bool) -> None:
+    """The load program (force or displacement control; a plastic body in the profile's
+    load and unload steps, an elastic one in one step), the contact solver's tolerance and
+    iterations, and the output: the stress-depth line, three zone half widths deep (at most
+    0.9 of the block's depth) [mm], and the VTK fields."""
     solver = case.setdefault("solver", {})
-    solver.setdefault("controls", ["force" if "normal_force" in load else "displacement"])
-    plastic = table is not None
+    solver.setdefault("controls", ["force" if "normal_force" in case["load"] else "displacement"])
     solver.setdefault("load_steps", res["load_steps"] if plastic else 1)
     solver.setdefault("unload_steps", res["unload_steps"] if plastic else 0)
     solver.setdefault("tolerance", 1e-9)
     solver.setdefault("max_iterations", 60)
     output = case.setdefault("output", {})
-    output.setdefault("depth_line", min(3.0 * mesh["zone_half_width"], 0.9 * geometry["depth"]))
+    output.setdefault("depth_line", min(3.0 * case["mesh"]["zone_half_width"], 0.9 * case["geometry"]["depth"]))
     output.setdefault("vtk", True)
-    derived["hardening_table"] = table
-    derived["hardening_tail_slope"] = yield_curve[1] if yield_curve else None
-    return derived
 
 
 static_defaults = defaults  # the name the other models' defaults call
