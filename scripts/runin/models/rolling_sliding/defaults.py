@@ -22,7 +22,22 @@ def defaults(name: str, case: dict, profile: str) -> dict:
     (elements per contact along the short semi-axis a_x), the blocks and the increment
     control of the wear loop (runin.models.rolling_sliding.loop). With artificial asperities
     (runin.models.rough_rolling_sliding.loop): a half block 30 Hertz semi-axes wide, its zone's grid
-    elements_per_pitch spacings per asperity pitch."""
+    elements_per_pitch spacings per asperity pitch. Returns the derived values (solver units)."""
+    rough = check_body(name, case)
+    E_star, hz, slip = hertz_contact(name, case)
+    res = PROFILES[profile]
+    mesh_and_block(case, res, hz, rough)
+    wear_loop_steps(name, case, res)
+    case.setdefault("output", {}).setdefault("vtk", True)
+    nu = case["material"]["nu"]
+    return {"contact_modulus": E_star, "body_modulus": E_star * (1.0 - nu**2), "hertz_semi_axis_x": hz.semi_axis_x,
+            "hertz_semi_axis_y": hz.semi_axis_y, "hertz_max_pressure": hz.max_pressure, "hertz_approach": hz.approach,
+            "slip": slip}
+
+
+def check_body(name: str, case: dict) -> bool:
+    """A ball or ellipsoid on a cylinder in 3D: elastic and smooth, or with spherical
+    artificial asperities (spherical_asperities_only); returns whether it is rough."""
     geometry = case["geometry"]
     kinds = {"ball_on_cylinder", "ellipsoid_on_cylinder"}
     if geometry["kind"] not in kinds:
@@ -34,6 +49,15 @@ def defaults(name: str, case: dict, profile: str) -> dict:
         spherical_asperities_only(name, case)
     else:
         smooth_elastic_only(name, case, "rolling-sliding wear loop")
+    return rough
+
+
+def hertz_contact(name: str, case: dict) -> tuple[float, analytic.HertzElliptic, float]:
+    """The contact modulus E* [MPa], the elliptical Hertz contact (Johnson 1985, eq. 3.33-3.36:
+    semi-axes [mm], maximum pressure [MPa], approach [mm]) of the normal force [N] on the
+    crossed radii of ball (or ellipsoid, lateral radius radius_y) and cylinder, and the
+    slip ratio; the run lasts whole revolutions."""
+    geometry = case["geometry"]
     R = required(name, case, "geometry.radius", "'4 mm'")
     R_c = required(name, case, "geometry.counter_radius", "'4 mm'")
     if geometry["kind"] == "ellipsoid_on_cylinder":
@@ -44,8 +68,15 @@ def defaults(name: str, case: dict, profile: str) -> dict:
         raise ScenarioError(name, "motion.revolutions", case["motion"]["revolutions"], "expected whole revolutions")
     E_star = contact_modulus(name, case)
     hz = analytic.hertz_elliptic(F, *analytic.crossed_radii(R, R_c, geometry.get("radius_y")), E_star)
-    res = PROFILES[profile]
-    mesh = case.setdefault("mesh", {})
+    return E_star, hz, slip
+
+
+def mesh_and_block(case: dict, res: dict, hz: analytic.HertzElliptic, rough: bool) -> None:
+    """The fine zone's grid [mm] (smooth: elements_per_contact along the Hertz semi-axis a_x,
+    the zone 1.3 semi-axes to each side; rough: elements_per_pitch per asperity pitch, a thin
+    fine layer, the zone 2.5 semi-axes to each side) and the block, 30 (smooth: 30 x 1.3)
+    of the larger Hertz semi-axis wide and deep, its coarse elements an eighth of its width."""
+    mesh, geometry = case.setdefault("mesh", {}), case["geometry"]
     if rough:  # asperity level: the grid divides the pitch; a thin fine layer under the zone
         n = mesh.setdefault("elements_per_pitch", res["elements_per_pitch"])
         mesh.setdefault("contact_size", case["roughness"]["pitch"] / n)
@@ -63,6 +94,12 @@ def defaults(name: str, case: dict, profile: str) -> dict:
     geometry.setdefault("width", span)
     geometry.setdefault("depth", span)
     mesh.setdefault("far_size", geometry["width"] / 8.0)
+
+
+def wear_loop_steps(name: str, case: dict, res: dict) -> None:
+    """The wear loop's blocks (each saved revolution ends one), its increment control
+    (increment and wear step fractions, stability factor) and the contact solver's tolerance
+    and iterations."""
     solver = case.setdefault("solver", {})
     saved = get(case, "output.saved_revolutions")
     if saved:
@@ -80,11 +117,8 @@ def defaults(name: str, case: dict, profile: str) -> dict:
     solver.setdefault("wear_step_fraction", res["wear_step_fraction"])
     solver.setdefault("tolerance", 1e-9)
     solver.setdefault("max_iterations", 60)
-    case.setdefault("output", {}).setdefault("vtk", True)
-    nu = case["material"]["nu"]
-    return {"contact_modulus": E_star, "body_modulus": E_star * (1.0 - nu**2), "hertz_semi_axis_x": hz.semi_axis_x,
-            "hertz_semi_axis_y": hz.semi_axis_y, "hertz_max_pressure": hz.max_pressure, "hertz_approach": hz.approach,
-            "slip": slip}
+
+
 def spherical_asperities_only(name: str, case: dict) -> None:
     """The rough rolling-sliding loop (runin.models.rough_rolling_sliding.loop): an elastic ball with
     spherical artificial asperities."""
