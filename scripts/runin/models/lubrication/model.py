@@ -244,46 +244,87 @@ def run_in(contact: LineContact, asperities: Asperities, surface: HeightClasses,
     rq0, t = surface.rq(), 0.0
     worn_depth = np.zeros_like(surface.height)   # per class: height lost to wear
     flattened = np.zeros_like(surface.height)    # per class: height lost to plastic flattening
-    count = asperities.density * contact.nominal_area
-    # Classes at or below the highest summit of the contact (at least one summit of the
-    # nominal area at their height or above).
-    present = count * np.cumsum(surface.weight[::-1])[::-1] >= 1.0
+    present = classes_in_contact_reach(contact, asperities, surface)
     rate_factor = contact.wear_rate * contact.sliding_per_passage() * contact.passages_per_second()
     rows, worn_volume = [], 0.0
     while True:
         sharing = share_load(contact, asperities, surface)
-        pressure = np.divide(sharing.summit_load, sharing.summit_area, out=np.zeros_like(sharing.summit_area),
-                             where=sharing.summit_area > 0)
-        rows.append({
-            "time_s": t, "asperity_load_fraction": sharing.asperity_fraction,
-            "film_load_fraction": 1.0 - sharing.asperity_fraction,
-            "film_thickness_um": 1e3 * sharing.film_thickness, "film_parameter": sharing.film_thickness / surface.rq(),
-            "Ra_um": 1e3 * surface.ra(), "Rq_um": 1e3 * surface.rq(),
-            "wear_depth_um": 1e3 * float(worn_depth[present].max(initial=0.0)),
-            "worn_layer_um": 1e3 * worn_volume,
-            "flattening_um": 1e3 * float(flattened[present].max(initial=0.0)),
-            "mean_pressure_MPa": sharing.asperity_fraction * contact.force / sharing.contact_area
-            if sharing.contact_area > 0 else 0.0,
-            "contact_area_mm2": sharing.contact_area, "asperities_in_contact": sharing.summits_in_contact,
-            "friction_coefficient": contact.friction * sharing.asperity_fraction,
-        })
+        rows.append(history_row(contact, surface, sharing, t, worn_depth[present], flattened[present], worn_volume))
         if t >= duration * (1.0 - 1e-12):
             break
-        # Plastic flattening: the interference beyond w1 stays (ZMC's elastic limit).
-        interference = surface.height - surface.mean() - sharing.film_thickness
-        plastic = np.maximum(interference - asperities.yield_interference, 0.0)
-        surface.height -= plastic
-        flattened += plastic
-        rate = rate_factor * pressure
+        interference = flatten_summits(surface, asperities, sharing, flattened)
+        rate = rate_factor * summit_pressure(sharing)
         significant = present & (rate > 0)
         dt = duration - t if not significant.any() else min(wear_cap * rq0 / rate[significant].max(), duration - t)
-        # A summit worn down to the film level leaves the contact: wear stops there.
-        worn = np.minimum(rate * dt, np.clip(interference, 0.0, asperities.yield_interference))
-        surface.height -= worn
-        worn_depth += worn
-        worn_volume += float(surface.weight @ worn)
-        surface.height -= surface.mean()
+        worn_volume += wear_summits(surface, asperities, interference, rate * dt, worn_depth)
         t += dt
+    return history_frame(rows, contact)
+
+
+def classes_in_contact_reach(contact: LineContact, asperities: Asperities, surface: HeightClasses) -> np.ndarray:
+    """The height classes at or below the highest summit of the contact: at least one summit
+    of the nominal area at their height or above."""
+    count = asperities.density * contact.nominal_area
+    return count * np.cumsum(surface.weight[::-1])[::-1] >= 1.0
+
+
+def summit_pressure(sharing: Sharing) -> np.ndarray:
+    """The mean pressure [MPa] on each class's summits in contact (0 out of contact)."""
+    return np.divide(sharing.summit_load, sharing.summit_area, out=np.zeros_like(sharing.summit_area),
+                     where=sharing.summit_area > 0)
+
+
+def history_row(contact: LineContact, surface: HeightClasses, sharing: Sharing, t: float, worn_depth: np.ndarray,
+                flattened: np.ndarray, worn_volume: float) -> dict:
+    """One row of the running-in history at time t [s]: the load shares, the film thickness
+    [um] and parameter h / Rq, Ra and Rq [um], the deepest wear and flattening [um] of the
+    classes in reach (`worn_depth`, `flattened` [mm]), the worn layer [um] of `worn_volume`
+    (per nominal area [mm]), the asperities' mean pressure [MPa], real contact area [mm^2]
+    and count, and the friction coefficient of the asperity share."""
+    return {
+        "time_s": t, "asperity_load_fraction": sharing.asperity_fraction,
+        "film_load_fraction": 1.0 - sharing.asperity_fraction,
+        "film_thickness_um": 1e3 * sharing.film_thickness, "film_parameter": sharing.film_thickness / surface.rq(),
+        "Ra_um": 1e3 * surface.ra(), "Rq_um": 1e3 * surface.rq(),
+        "wear_depth_um": 1e3 * float(worn_depth.max(initial=0.0)),
+        "worn_layer_um": 1e3 * worn_volume,
+        "flattening_um": 1e3 * float(flattened.max(initial=0.0)),
+        "mean_pressure_MPa": sharing.asperity_fraction * contact.force / sharing.contact_area
+        if sharing.contact_area > 0 else 0.0,
+        "contact_area_mm2": sharing.contact_area, "asperities_in_contact": sharing.summits_in_contact,
+        "friction_coefficient": contact.friction * sharing.asperity_fraction,
+    }
+
+
+def flatten_summits(surface: HeightClasses, asperities: Asperities, sharing: Sharing,
+                    flattened: np.ndarray) -> np.ndarray:
+    """Plastic flattening: the summits keep no interference beyond the first-yield
+    interference w1 (ZMC's elastic limit); lowers `surface` and adds to `flattened` [mm].
+    Returns the interference of each class before the flattening [mm]."""
+    interference = surface.height - surface.mean() - sharing.film_thickness
+    plastic = np.maximum(interference - asperities.yield_interference, 0.0)
+    surface.height -= plastic
+    flattened += plastic
+    return interference
+
+
+def wear_summits(surface: HeightClasses, asperities: Asperities, interference: np.ndarray, depth: np.ndarray,
+                 worn_depth: np.ndarray) -> float:
+    """Archard wear of each class by `depth` [mm], at most down to the film level, where a
+    summit leaves the contact; lowers `surface` (then recentres it on its mean plane) and adds
+    to `worn_depth` [mm]. Returns the worn volume per nominal area [mm]."""
+    worn = np.minimum(depth, np.clip(interference, 0.0, asperities.yield_interference))
+    surface.height -= worn
+    worn_depth += worn
+    volume = float(surface.weight @ worn)
+    surface.height -= surface.mean()
+    return volume
+
+
+def history_frame(rows: list[dict], contact: LineContact) -> pd.DataFrame:
+    """The history table of the rows (history_row): numbered steps, the revolutions of the
+    worn roller, the sliding distance [m], the normal force [N] and the wear rate of the
+    worn layer [um/s]."""
     frame = pd.DataFrame(rows)
     frame.insert(0, "step", np.arange(len(frame)))
     revolutions = frame["time_s"] * contact.passages_per_second()
