@@ -15,6 +15,7 @@ Units: mm, N, MPa; k_D in mm^2/N (mm^3 per N per mm of sliding).
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
 import numpy as np
 import pandas as pd
@@ -114,7 +115,24 @@ def giwm_rolling_sliding(force: float, radius: float, counter_radius: float, E_s
 
     R_x, R_y = crossed_radii(radius, counter_radius, radius_y)
     hz = hertz_elliptic(force, R_x, R_y, E_star)
+    period = 2.0 * math.pi * radius / velocity_1
+    literal_factor = None if rotation_time is None else rotation_time / period
+    rows = worn_track_rows(worn_track_contact(force, R_x, R_y, E_star, hz), hz.approach, wear_rate, slip,
+                           revolutions, period, literal_factor, step_fraction)
+    frame = pd.DataFrame(rows, columns=["revolutions", "time_s", "sliding_distance_mm", "wear_depth_mm",
+                                        "wear_depth_eq52_literal_mm", "semi_axis_x_mm", "semi_axis_y_mm",
+                                        "mean_pressure_MPa"])
+    if literal_factor is None:
+        frame = frame.drop(columns="wear_depth_eq52_literal_mm")
+    return frame
 
+
+def worn_track_contact(force: float, R_x: float, R_y: float, E_star: float,
+                       hz) -> Callable[[float], tuple[float, float, float]]:
+    """The contact of the ball worn by h_w [mm] on its track (giwm_rolling_sliding): a function
+    of h_w returning the semi-axes a_x, a_y [mm] and the mean pressure F / (pi a_x a_y) [MPa];
+    a_y^2 = a_y0^2 + 2 R_y h_w, a_x that of a line contact of load F / (2 a_y) (thesis eq.
+    2.16), scaled to start at the Hertz value of `hz` (analytic.hertz_elliptic)."""
     def line_half_width(a_y):
         return math.sqrt(4.0 * (force / (2.0 * a_y)) * R_x / (math.pi * E_star))
 
@@ -125,9 +143,20 @@ def giwm_rolling_sliding(force: float, radius: float, counter_radius: float, E_s
         a_x = k * line_half_width(a_y)
         return a_x, a_y, force / (math.pi * a_x * a_y)
 
-    period = 2.0 * math.pi * radius / velocity_1
+    return contact
+
+
+def worn_track_rows(contact: Callable[[float], tuple[float, float, float]], approach: float, wear_rate: float,
+                    slip: float, revolutions: float, period: float, literal_factor: float | None,
+                    step_fraction: float) -> list[tuple]:
+    """The GIWM history in steps of whole revolutions (giwm_rolling_sliding): per row the
+    revolutions, the time [s] (`period` [s] a revolution), the slid distance [mm], the wear
+    depth [mm] (dh = 2 a_x slip k_D p per revolution, thesis eq. 5.2 per true revolution), the
+    eq. 5.2 literal depth [mm] (`literal_factor` the rotation time per revolution; 0 without),
+    the semi-axes [mm] and the mean pressure [MPa] of `contact` (worn_track_contact). A step
+    wears at most `step_fraction` of the wear depth plus the elastic `approach` [mm] and spans
+    at most 1/400 of the run."""
     max_step = max(1.0, math.floor(revolutions / 400.0))  # at least 400 rows for the plots
-    literal_factor = None if rotation_time is None else rotation_time / period
     n, h, h_lit, s = 0.0, 0.0, 0.0, 0.0
     a_x, a_y, p = contact(0.0)
     rows = []
@@ -136,7 +165,7 @@ def giwm_rolling_sliding(force: float, radius: float, counter_radius: float, E_s
         if n >= revolutions * (1.0 - 1e-12):
             break
         per_rev = 2.0 * a_x * slip * wear_rate * p
-        dn = min(max(1.0, math.floor(step_fraction * (h + hz.approach) / per_rev)), max_step, revolutions - n)
+        dn = min(max(1.0, math.floor(step_fraction * (h + approach) / per_rev)), max_step, revolutions - n)
         h += per_rev * dn
         if literal_factor is not None:
             a_l = contact(h_lit)
@@ -144,12 +173,7 @@ def giwm_rolling_sliding(force: float, radius: float, counter_radius: float, E_s
         n += dn
         s += 2.0 * a_x * slip * dn  # a point of the track slides 2 a_x slip per revolution
         a_x, a_y, p = contact(h)
-    frame = pd.DataFrame(rows, columns=["revolutions", "time_s", "sliding_distance_mm", "wear_depth_mm",
-                                        "wear_depth_eq52_literal_mm", "semi_axis_x_mm", "semi_axis_y_mm",
-                                        "mean_pressure_MPa"])
-    if literal_factor is None:
-        frame = frame.drop(columns="wear_depth_eq52_literal_mm")
-    return frame
+    return rows
 
 
 def rolling_history(case: dict, derived: dict) -> pd.DataFrame:
