@@ -18,7 +18,7 @@ Units: mm, N, MPa.
 from __future__ import annotations
 
 import time
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -223,6 +223,41 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
     the slid distance slip x rolled, the time rolled / V1 and the deepest wear; and the rolling
     step [mm]."""
     steps = pd.read_csv(run_dir / "steps.tsv", sep="\t")
+    history = step_history(case, derived, steps)
+    lift_offs = steps[steps["control"] == Control.LIFT_OFF]
+    fresh = None
+    profiles, per_pass = [], []
+    for (_, row), loaded in zip(lift_offs.iterrows(), middle_steps(case, derived)):
+        nodes = track_surface(case, derived, run_dir / f"surface_{int(row['step']):04d}.txt")
+        if fresh is None:  # the undeformed surface, from the first lift-off's nodes
+            fresh = fresh_track(case, derived, nodes)
+            previous = fresh.heights
+            profiles.append(profile_rows(nodes, 0, 0, False, fresh.heights))
+        z = nodes["z_um"].to_numpy()
+        z_loaded = track_surface(case, derived, run_dir / f"surface_{loaded:04d}.txt")["z_um"].to_numpy()
+        for step, heights, state in ((loaded, z_loaded, True), (int(row["step"]), z, False)):
+            profiles.append(profile_rows(nodes, step, int(row["cycle"]), state, heights))
+        per_pass.append(pass_record(case, row, nodes, z, previous, fresh))
+        previous = z
+    table = pd.DataFrame(per_pass)
+    table["plastic_strain_increment"] = table["max_equivalent_plastic_strain"].diff().fillna(
+        table["max_equivalent_plastic_strain"])
+    add_residual_depth(history, table)
+    info = read_info(run_dir)
+    extra = {} if fresh.summits is None else {"summits": summit_positions(nodes, fresh)}
+    columns = ["step", "pass", "loaded", "x_mm"] + (["y_mm"] if is_3d(case) else []) + ["z_um"]
+    _, _, dx = track(case, derived)
+    return history.drop(columns="loaded"), pd.concat(profiles, ignore_index=True)[columns], {
+        "passes": table.to_dict(orient="records"), "fresh_Ra_um": fresh.ra(fresh.heights),
+        "dofs": info["ndof"], "rolling_step_mm": dx, **extra}
+
+
+def step_history(case: dict, derived: dict, steps: pd.DataFrame) -> pd.DataFrame:
+    """The history of the solver's steps (steps.tsv), one row per step, with row 0 the fresh
+    block: pass, counterface position [mm], force, interference [um], maximum pressure and
+    von Mises stress [MPa], plastic strain, whether loaded; with wear (rolling with slip)
+    also the revolutions (passes), the slid distance slip x rolled [m], the time rolled / V1
+    [s] and the deepest wear [um]."""
     history = pd.DataFrame({
         "step": steps["step"], "pass": steps["cycle"], "counterface_x_mm": steps["counterface_x_mm"],
         force_column(case["dimension"]): steps["force"], "interference_um": 1e3 * steps["delta_mm"],
@@ -233,15 +268,6 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
     first = {column: 0.0 for column in history.columns}
     first.update(step=0, **{"pass": 0, "loaded": False, "counterface_x_mm": float(steps["counterface_x_mm"].iloc[0])})
     history = pd.concat([pd.DataFrame([first]), history], ignore_index=True)
-    # 3D: the metrics cover the rolled band |y| <= a (the Hertz radius) of the strip.
-    band = min(derived["contact_size_estimate"], case["mesh"]["zone_half_width"]) if is_3d(case) else None
-
-    def ra(x: np.ndarray, z: np.ndarray) -> float:
-        return Surface(np.interp(np.linspace(x[0], x[-1], 2 * len(x)), x, z)[:, None], 1.0, 1.0).ra("x")
-
-    def path(nodes: pd.DataFrame) -> pd.DataFrame:  # the line y = 0 the ball rolls along
-        return nodes[nodes["y_mm"] == 0.0] if is_3d(case) else nodes
-
     if is_worn(case):  # rolling with slip: the rolled and slid distances, the time, the wear
         distance = np.cumsum(np.abs(np.diff(steps["counterface_x_mm"], prepend=steps["counterface_x_mm"].iloc[0]))
                              * (np.diff(steps["cycle"], prepend=steps["cycle"].iloc[0]) == 0))
@@ -250,59 +276,90 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
         history["sliding_distance_m"] = 1e-3 * derived["slip"] * distance
         history["time_s"] = distance / case["motion"]["velocity_1"]
         history["wear_depth_um"] = np.concatenate([[0.0], 1e3 * steps["max_wear_mm"]])
-    lift_offs = steps[steps["control"] == Control.LIFT_OFF]
-    x0, x1, dx = track(case, derived)
+    return history
+
+
+@dataclass(frozen=True)
+class FreshTrack:
+    """The middle half of the track before the first pass, and the nodes the per-pass metrics
+    cover: the fresh heights [um] of the surface nodes; the rolled band (3D: |y| <= band, the
+    Hertz radius [mm]; 2D: every node); of the band, the nodes of the middle half's first and
+    last quarters and (3D rough) its highest summits (highest_summits; None if the band is too
+    narrow for one); the nodes on the path y = 0 the ball rolls along."""
+
+    heights: np.ndarray
+    rolled: np.ndarray
+    band: float | None
+    first_quarter: np.ndarray
+    last_quarter: np.ndarray
+    summits: np.ndarray | None
+    path: pd.DataFrame
+
+    def ra(self, z: np.ndarray) -> float:
+        """Ra [um] of the heights z [um] of the surface nodes along the path."""
+        x = self.path["x_mm"].to_numpy()
+        z = z[self.path.index]
+        return Surface(np.interp(np.linspace(x[0], x[-1], 2 * len(x)), x, z)[:, None], 1.0, 1.0).ra("x")
+
+
+def fresh_track(case: dict, derived: dict, nodes: pd.DataFrame) -> FreshTrack:
+    """The FreshTrack of a run's surface nodes (track_surface)."""
+    # 3D: the metrics cover the rolled band |y| <= a (the Hertz radius) of the strip.
+    band = min(derived["contact_size_estimate"], case["mesh"]["zone_half_width"]) if is_3d(case) else None
+    x0, x1, _ = track(case, derived)
     eighth = 0.125 * (x1 - x0)  # how steadily the track's middle rolled
-    loaded_steps = middle_steps(case, derived)
-    fresh = None
-    profiles, per_pass = [], []
-    for (_, row), loaded in zip(lift_offs.iterrows(), loaded_steps):
-        nodes = track_surface(case, derived, run_dir / f"surface_{int(row['step']):04d}.txt")
-        if fresh is None:  # the undeformed heights of the surface nodes
-            fresh = previous = nodes["z0_um"].to_numpy()
-            rolled = (nodes["y_mm"].abs() <= band * (1 + 1e-9)).to_numpy() if is_3d(case) else np.ones(len(fresh), bool)
-            along = nodes["x_mm"].to_numpy()[rolled]  # the middle half's first and last quarters
-            first_quarter, last_quarter = along <= x0 + 3.0 * eighth, along >= x1 - 3.0 * eighth
-            summits = highest_summits(nodes[rolled], case["mesh"]["contact_size"]) if is_3d(case) and is_rough(case) else []
-            summits = summits if len(summits) else None  # none in a band too narrow for a grid summit
-            line = path(nodes)
-            profiles.append(nodes.drop(columns=["z0_um", "z_um", "wear_um"]).assign(step=0, **{"pass": 0},
-                                                                                     loaded=False, z_um=fresh))
-        z = nodes["z_um"].to_numpy()
-        z_loaded = track_surface(case, derived, run_dir / f"surface_{loaded:04d}.txt")["z_um"].to_numpy()
-        for step, heights, state in ((loaded, z_loaded, True), (int(row["step"]), z, False)):
-            profiles.append(nodes.drop(columns=["z0_um", "z_um", "wear_um"]).assign(
-                step=step, **{"pass": int(row["cycle"])}, loaded=state, z_um=heights))
-        sinking = fresh[rolled] - z[rolled]
-        record = {"pass": int(row["cycle"]), "residual_depth_um": float(np.mean(sinking)),
-                  "residual_depth_first_quarter_um": float(np.mean(sinking[first_quarter])),
-                  "residual_depth_last_quarter_um": float(np.mean(sinking[last_quarter])),
-                  "max_equivalent_plastic_strain": float(row["max_eq_plastic_strain"]),
-                  "profile_change_rms_um": float(np.sqrt(np.mean((z - previous)[rolled] ** 2))),
-                  "profile_change_from_fresh_rms_um": float(np.sqrt(np.mean((z - fresh)[rolled] ** 2))),
-                  "Ra_um": ra(line["x_mm"].to_numpy(), z[line.index])}
-        if summits is not None:  # the highest summits lowered beyond the track's mean sinking
-            record["summit_lowering_um"] = float(np.mean(sinking[summits]) - np.mean(sinking))
-        if is_worn(case):  # the deepest wear, and the mean of the rolled band
-            record.update(wear_depth_um=1e3 * float(row["max_wear_mm"]),
-                          mean_wear_depth_um=float(np.mean(nodes["wear_um"].to_numpy()[rolled])))
-        per_pass.append(record)
-        previous = z
-    table = pd.DataFrame(per_pass)
-    table["plastic_strain_increment"] = table["max_equivalent_plastic_strain"].diff().fillna(
-        table["max_equivalent_plastic_strain"])
-    # The residual depth belongs to the lift-off row of each pass (and the fresh block's row).
+    fresh = nodes["z0_um"].to_numpy()
+    rolled = (nodes["y_mm"].abs() <= band * (1 + 1e-9)).to_numpy() if is_3d(case) else np.ones(len(fresh), bool)
+    along = nodes["x_mm"].to_numpy()[rolled]  # the middle half's first and last quarters
+    summits = highest_summits(nodes[rolled], case["mesh"]["contact_size"]) if is_3d(case) and is_rough(case) else []
+    return FreshTrack(fresh, rolled, band, along <= x0 + 3.0 * eighth, along >= x1 - 3.0 * eighth,
+                      summits if len(summits) else None,  # none in a band too narrow for a grid summit
+                      nodes[nodes["y_mm"] == 0.0] if is_3d(case) else nodes)
+
+
+def profile_rows(nodes: pd.DataFrame, step: int, cycle: int, loaded: bool, heights: np.ndarray) -> pd.DataFrame:
+    """The profile of one step: the surface nodes' positions [mm] with the heights z_um [um]."""
+    return nodes.drop(columns=["z0_um", "z_um", "wear_um"]).assign(step=step, **{"pass": cycle}, loaded=loaded,
+                                                                   z_um=heights)
+
+
+def pass_record(case: dict, row: pd.Series, nodes: pd.DataFrame, z: np.ndarray, previous: np.ndarray,
+                fresh: FreshTrack) -> dict:
+    """The metrics of one pass from its lift-off (`row` of steps.tsv, `nodes`, heights z [um])
+    over the rolled band: the residual depth [um] (also of the middle half's first and last
+    quarters), the plastic strain, the rms profile change [um] against the previous pass and
+    the fresh surface, Ra [um] along the path; over a rough strip the lowering of its highest
+    summits [um] beyond the band's mean sinking; with wear the deepest wear and the band's
+    mean wear [um]."""
+    rolled = fresh.rolled
+    sinking = fresh.heights[rolled] - z[rolled]
+    record = {"pass": int(row["cycle"]), "residual_depth_um": float(np.mean(sinking)),
+              "residual_depth_first_quarter_um": float(np.mean(sinking[fresh.first_quarter])),
+              "residual_depth_last_quarter_um": float(np.mean(sinking[fresh.last_quarter])),
+              "max_equivalent_plastic_strain": float(row["max_eq_plastic_strain"]),
+              "profile_change_rms_um": float(np.sqrt(np.mean((z - previous)[rolled] ** 2))),
+              "profile_change_from_fresh_rms_um": float(np.sqrt(np.mean((z - fresh.heights)[rolled] ** 2))),
+              "Ra_um": fresh.ra(z)}
+    if fresh.summits is not None:  # the highest summits lowered beyond the track's mean sinking
+        record["summit_lowering_um"] = float(np.mean(sinking[fresh.summits]) - np.mean(sinking))
+    if is_worn(case):  # the deepest wear, and the mean of the rolled band
+        record.update(wear_depth_um=1e3 * float(row["max_wear_mm"]),
+                      mean_wear_depth_um=float(np.mean(nodes["wear_um"].to_numpy()[rolled])))
+    return record
+
+
+def summit_positions(nodes: pd.DataFrame, fresh: FreshTrack) -> dict:
+    """The highest summits of a rough strip (FreshTrack.summits): their positions [mm] among
+    the surface nodes `nodes`, their fresh heights [um], and the band's half width [mm]."""
+    rolled, summits = nodes[fresh.rolled], fresh.summits
+    return {"x_mm": rolled["x_mm"].to_numpy()[summits].tolist(), "y_mm": rolled["y_mm"].to_numpy()[summits].tolist(),
+            "fresh_height_um": fresh.heights[fresh.rolled][summits].tolist(), "band_half_width_mm": fresh.band}
+
+
+def add_residual_depth(history: pd.DataFrame, table: pd.DataFrame) -> None:
+    """Adds to the history the residual depth [um] of each pass (`table`, the per-pass
+    metrics) on its lift-off row, 0 on the fresh block's row, NaN elsewhere."""
     lift_off = ~history["loaded"] & (history["step"] > 0)
     history["residual_depth_um"] = np.where(lift_off, history["pass"].map(table.set_index("pass")["residual_depth_um"]),
                                             np.nan)
     history.loc[history["step"] == 0, "residual_depth_um"] = 0.0
-    info = read_info(run_dir)
-    extra = {}
-    if summits is not None:
-        extra["summits"] = {"x_mm": nodes[rolled]["x_mm"].to_numpy()[summits].tolist(),
-                            "y_mm": nodes[rolled]["y_mm"].to_numpy()[summits].tolist(),
-                            "fresh_height_um": fresh[rolled][summits].tolist(), "band_half_width_mm": band}
-    columns = ["step", "pass", "loaded", "x_mm"] + (["y_mm"] if is_3d(case) else []) + ["z_um"]
-    return history.drop(columns="loaded"), pd.concat(profiles, ignore_index=True)[columns], {
-        "passes": table.to_dict(orient="records"), "fresh_Ra_um": ra(line["x_mm"].to_numpy(), fresh[line.index]),
-        "dofs": info["ndof"], "rolling_step_mm": dx, **extra}
