@@ -73,9 +73,10 @@ def hertz_contact(name: str, case: dict) -> tuple[float, analytic.HertzElliptic,
 
 def mesh_and_block(case: dict, res: dict, hz: analytic.HertzElliptic, rough: bool) -> None:
     """The fine zone's grid [mm] (smooth: elements_per_contact along the Hertz semi-axis a_x,
-    the zone 1.3 semi-axes to each side; rough: elements_per_pitch per asperity pitch, a thin
-    fine layer, the zone 2.5 semi-axes to each side) and the block, 30 (smooth: 30 x 1.3)
-    of the larger Hertz semi-axis wide and deep, its coarse elements an eighth of its width."""
+    the zone zone_factor_x, zone_factor_y = 1.3 semi-axes to each side; rough:
+    elements_per_pitch per asperity pitch, a thin fine layer, the zone 2.5 semi-axes to each
+    side) and the block, 30 (smooth: 30 zone_factor_y) of the larger Hertz semi-axis wide and
+    deep, its coarse elements an eighth of its width."""
     mesh, geometry = case.setdefault("mesh", {}), case["geometry"]
     if rough:  # asperity level: the grid divides the pitch; a thin fine layer under the zone
         n = mesh.setdefault("elements_per_pitch", res["elements_per_pitch"])
