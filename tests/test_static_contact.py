@@ -140,7 +140,7 @@ def test_validation_table_lists_every_comparison_and_all_pass(full_results):
     assert (full_results.folder / "validation.html").stat().st_size > 1000
 
 
-@pytest.mark.parametrize("dimension", ["axisymmetric", "plane_strain", "3d"])
+@pytest.mark.parametrize("dimension", ["axisymmetric", "plane_strain", pytest.param("3d", marks=pytest.mark.slow)])
 def test_the_forces_and_the_tangent_from_the_strain_matrices_are_the_assembled_ones(tmp_path, dimension):
     """The solver takes its internal forces from the stresses at the quadrature points through
     the strain matrices (kinematics includes, STRESSFORCES), and its plastic tangent from the

@@ -24,6 +24,7 @@ def test_unknown_scenario_name_is_reported(tmp_path):
     assert done.returncode != 0 and "no_such_case" in done.stderr
 
 
+@pytest.mark.slow
 def test_a_solve_that_does_not_converge_fails_its_job_naming_the_log(tmp_path):
     hard = dict(MINIMAL_SCENARIO, material={"E": "210 GPa", "nu": 0.3, "yield_stress": "1 GPa"},
                 load={"interference_ratio": 50}, solver={"max_iterations": 2})
