@@ -14,8 +14,8 @@ SCRIPTS = sorted(p for p in (ROOT / "scripts").rglob("*.py") if "jobs" in p.part
 
 
 @pytest.mark.parametrize("name", MODULES)
-def test_the_module_imports(name):
-    importlib.import_module(name)
+def test_the_module_imports_and_says_what_it_is(name):
+    assert importlib.import_module(name).__doc__, f"{name} has no docstring"
 
 
 def test_every_job_script_compiles(tmp_path):
