@@ -1,10 +1,11 @@
-"""Scenarios: loading, sweep expansion, validation, unit conversion and derived defaults.
+"""Scenarios: loading, names, sweep expansion, validation and unit conversion, and the
+checks and helpers the models' defaults share.
 
-A scenario is read from YAML, checked against config/schema/scenario.schema.yaml, its
-quantities converted to solver units (mm, N, MPa, s; see units.py), and every setting it
-leaves out derived from the case (block size and mesh from the Hertz contact size, load
-steps from the material). `resolve()` returns that complete scenario; `dump()` writes it
-back with units, so `results/<name>/resolved.yaml` is itself a valid scenario.
+A scenario is read from YAML, its name checked, checked against
+config/schema/scenario.schema.yaml and its quantities converted to solver units (mm, N,
+MPa, s; see units.py). The defaults each model fills in live in its package
+(runin.models.<package>.defaults); runin.resolve runs them once and writes
+results/<name>/resolved.yaml.
 """
 from __future__ import annotations
 
