@@ -1,5 +1,6 @@
 # runin: running-in of rolling, sliding and rolling-sliding contacts.
-# `snakemake --cores 2` runs the scenarios listed under `run:` in config/config.yaml.
+# `snakemake --cores 2` runs the scenarios `run:` names in config/config.yaml (the default set of
+# `run_sets:`); `--config run=thesis` runs every thesis scenario.
 from snakemake.utils import min_version
 
 min_version("9.0")
@@ -30,3 +31,10 @@ rule all:
     input:
         final_outputs(),
     default_target: True
+
+
+onsuccess:
+    if left_out_of_thesis():
+        print(f"runin: this run left out the thesis scenarios {', '.join(left_out_of_thesis())}; "
+              f"`snakemake --cores 2 --config run=thesis` runs every thesis scenario "
+              f"(docs/performance.md: wall time per scenario).")

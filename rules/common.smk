@@ -30,13 +30,28 @@ RESULTS = config["results"]
 PROFILE = config["profile"]
 
 
+def _run_names():
+    """The scenario names `run` asks for: a list, or the name of a set of `run_sets`."""
+    run, sets = config["run"], config.get("run_sets") or {}
+    if isinstance(run, list):
+        return run
+    if run not in sets:
+        sys.stderr.write(f"runin: invalid input: run: {run!r}: expected a list of scenario names or the name of a "
+                         f"set of run_sets ({', '.join(sorted(sets))})\n")
+        sys.exit(1)
+    return sets[run]
+
+
+RUN_NAMES = _run_names()
+
+
 def _load_scenarios():
     raw = scn.load_scenario_files(ROOT / "config" / "scenarios")
     raw.update(config.get("scenarios") or {})
     try:
         expanded = scn.expand_sweeps(raw)
         names = []
-        for name in config["run"]:
+        for name in RUN_NAMES:
             scn.check_name(name, "run")
             if name not in expanded:
                 raise scn.ScenarioError(name, "run", name, f"no such scenario (known: {', '.join(sorted(raw))})")
@@ -50,7 +65,15 @@ def _load_scenarios():
 
 
 SCENARIOS, RUN, RESOLVED = _load_scenarios()
-SWEEPS = {name: scn.sweep_members(SCENARIOS, name) for name in config["run"] if SCENARIOS[name].get("sweep")}
+SWEEPS = {name: scn.sweep_members(SCENARIOS, name) for name in RUN_NAMES if SCENARIOS[name].get("sweep")}
+
+
+def left_out_of_thesis():
+    """The scenarios of the thesis set that a run of another named set leaves out (none for
+    an explicit list: its user chose it)."""
+    if isinstance(config["run"], list) or config["run"] == "thesis":
+        return []
+    return [name for name in config["run_sets"]["thesis"] if name not in RUN_NAMES]
 
 
 def case(name):

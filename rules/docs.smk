@@ -27,7 +27,7 @@ rule docs:
         performance="docs/performance.md",
     params:
         profile=PROFILE,
-        run=config["run"],
+        run=RUN_NAMES,
     threads: 1
     resources:
         mem_mb=500,

@@ -4,9 +4,19 @@ type: object
 required: [run, profile, results]
 properties:
   run:
-    type: array
-    items: {type: string}
-    description: scenario names to run (a scenario with a sweep runs all its members)
+    oneOf:
+      - type: string
+      - type: array
+        items: {type: string}
+    description: >-
+      the name of a set of run_sets, or the scenario names to run (a scenario with a sweep
+      runs all its members)
+  run_sets:
+    type: object
+    additionalProperties:
+      type: array
+      items: {type: string}
+    description: named lists of scenarios (default, thesis), chosen by run
   profile:
     enum: [full, quick]
     description: full resolution or the coarse test resolution
