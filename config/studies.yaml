@@ -64,6 +64,24 @@ studies:
     ratios: [3, 6, 9]
     half_widths: 30
     thesis_track_mm: 15
+  # Why the middle half of ch3_rolling_smooth's track does not roll steadily: one pass at
+  # omega* `ratio` on a common mesh (`elements` per contact half width b of the interference
+  # estimate, steps of `step_fraction` b) over the scenario's track (or `track_mm`), one
+  # change per run: the block's length `width`, the load control (`force_of`: roll at the
+  # force the named run carried at the track middle), a lead-in of `lead_in_half_widths` b,
+  # the track's length (`track_mm`). The plastic depth is binned over `bin_mm`.
+  rolling_steadiness:
+    ratio: 9
+    elements: 4
+    step_fraction: 0.25
+    bin_mm: 0.5
+    runs:
+      thesis_block: {width: 20 mm}
+      long_block: {width: 60 mm}
+      long_block_force_control: {width: 60 mm, force_of: long_block}
+      long_block_lead_in: {width: 60 mm, lead_in_half_widths: 20}
+      long_block_lead_in_force_control: {width: 60 mm, lead_in_half_widths: 20, force_of: long_block_lead_in}
+      long_block_long_lead_in: {width: 60 mm, lead_in_half_widths: 40}
   # The rough ball's Tamaas loop at each number of grid points per asperity pitch.
   rough_grid_study:
     scenario: ch5_rough_artificial
@@ -113,6 +131,16 @@ studies_quick:
     ratios: [9]
     half_widths: 2
     thesis_track_mm: 1
+  rolling_steadiness:
+    ratio: 9
+    elements: 2
+    step_fraction: 1
+    bin_mm: 0.25
+    track_mm: 1.5
+    runs:
+      long_block: {width: 6 mm}
+      long_block_force_control: {width: 6 mm, force_of: long_block}
+      long_block_lead_in: {width: 6 mm, lead_in_half_widths: 2}
   rough_grid_study:
     scenario: ch5_rough_artificial
     points_per_pitch: [4, 6]

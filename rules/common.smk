@@ -210,6 +210,8 @@ validate(STUDIES, "../config/schema/studies.schema.yaml")
 STUDY_FILES = {"solve_scaling": ["solve_scaling.csv", "solve_scaling.png"], "rolling_steps": ["rolling_steps.csv"],
                "rolling_track_study": ["rolling_track_study.csv", "rolling_track_profiles.csv"],
                "rough_grid_study": ["rough_grid_study.csv"],
+               "rolling_steadiness": ["rolling_steadiness.csv", "rolling_steadiness_profiles.csv",
+                                      "rolling_steadiness.png"],
                "rolling_3d_steps": ["rolling_3d_steps.csv", "rolling_3d_steps_steps.tsv"],
                "ehl_check": ["ehl_check.csv"],
                "lubrication_sensitivity": ["lubrication_sensitivity.csv", "lubrication_sensitivity.png"]}
@@ -271,6 +273,18 @@ def track_rows(wc, kind):
     tracks = [f"{settings['half_widths']:g}b", f"{settings['thesis_track_mm']:g}mm"]
     return [f"{RESULTS}/{wc.study_set}/work/rolling_track_study/omega{ratio:g}_{track}_{kind}.csv"
             for ratio in settings["ratios"] for track in tracks]
+
+
+def steadiness_rows(wc, kind):
+    """The one-row tables (kind "row") or profiles of every run of the steadiness study."""
+    runs = study_settings(wc, "rolling_steadiness")["runs"]
+    return [f"{RESULTS}/{wc.study_set}/work/rolling_steadiness/{run}_{kind}.csv" for run in runs]
+
+
+def steadiness_force_of(wc):
+    """The row of the run whose force a force-controlled run of the steadiness study rolls at."""
+    run = study_settings(wc, "rolling_steadiness")["runs"][wc.run]
+    return [f"{RESULTS}/{wc.study_set}/work/rolling_steadiness/{run['force_of']}_row.csv"] if "force_of" in run else []
 
 
 def friction_summaries():

@@ -120,6 +120,45 @@ rule rolling_track_study:
         "../scripts/studies/rolling_track_study.py"
 
 
+rule rolling_steadiness_row:
+    input:
+        scenario="config/scenarios/ch3_rolling_smooth.yaml",
+        force_of=lambda wc: steadiness_force_of(wc),
+        code=code("scripts/studies/rolling_steadiness.py"),
+    output:
+        row=f"{RESULTS}/{{study_set}}/work/rolling_steadiness/{{run}}_row.csv",
+        profile=f"{RESULTS}/{{study_set}}/work/rolling_steadiness/{{run}}_profile.csv",
+        run=directory(f"{RESULTS}/{{study_set}}/work/rolling_steadiness/{{run}}"),
+    params:
+        study=lambda wc: study_settings(wc, "rolling_steadiness"),
+        label=lambda wc: wc.run,
+    threads: 1
+    resources:
+        mem_mb=4000,
+        runtime=60,
+    script:
+        "../scripts/studies/rolling_steadiness.py"
+
+
+rule rolling_steadiness:
+    input:
+        rows=lambda wc: steadiness_rows(wc, "row"),
+        profiles=lambda wc: steadiness_rows(wc, "profile"),
+        code=code("scripts/studies/rolling_steadiness.py"),
+    output:
+        table=f"{RESULTS}/{{study_set}}/rolling_steadiness.csv",
+        profiles=f"{RESULTS}/{{study_set}}/rolling_steadiness_profiles.csv",
+        plot=f"{RESULTS}/{{study_set}}/rolling_steadiness.png",
+    params:
+        study=lambda wc: study_settings(wc, "rolling_steadiness"),
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    script:
+        "../scripts/studies/rolling_steadiness.py"
+
+
 rule rough_grid_study:
     input:
         scenario=lambda wc: f"config/scenarios/{study_settings(wc, 'rough_grid_study')['scenario']}.yaml",

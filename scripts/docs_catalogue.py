@@ -57,6 +57,16 @@ BENCHMARKS = {
     "rolling_track_profiles.csv": ("Convergence studies", "Residual sinking along the tracks",
                                    "the profiles of the track length study, summarised per track",
                                    STUDIES.format("rolling_track_study")),
+    "rolling_steadiness.csv": ("Convergence studies", "Steady rolling of `ch3_rolling_smooth`",
+                               "one pass at omega* = 9 on a common mesh (4 elements per b, steps of b/4), one change "
+                               "per run: the thesis' 20 mm block or a 60 mm one, constant interference or the force "
+                               "the interference run carried at the track middle, a lead-in of 0, 20 or 40 b: the "
+                               "force along the track, and the residual depth and the plastic depth of the first and "
+                               "last quarter of its middle half",
+                               STUDIES.format("rolling_steadiness")),
+    "rolling_steadiness_profiles.csv": ("Convergence studies", "Residual sinking and force along the rolled path",
+                                        "the profiles of the steadiness study (x from the track middle)",
+                                        STUDIES.format("rolling_steadiness")),
     "rough_grid_study.csv": ("Convergence studies", "Grid of the rough ball",
                              "`ch5_rough_artificial` on Tamaas at 6, 12 and 24 points per pitch, the whole "
                              "2500-revolution loop, with the change against the finest",

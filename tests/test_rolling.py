@@ -130,3 +130,45 @@ def test_a_step_whose_active_set_cycles_is_cut_back_to_the_result_of_a_finer_ste
     assert (cut_coarse, cut_fine) == (1, 0)
     for key in ("residual_depth_um", "profile_change_from_fresh_rms_um"):
         assert coarse[key] == pytest.approx(fine[key], rel=0.005)
+
+
+def _smooth(**motion) -> tuple[dict, dict]:
+    """ch3_rolling_smooth at omega* = 9, one pass over its 15 mm track, with `motion` added."""
+    raw = yaml.safe_load((scn.ROOT / "config" / "scenarios" / "ch3_rolling_smooth.yaml").read_text())
+    raw.pop("sweep")
+    raw["load"].update(interference_ratio=9, passes=1)
+    raw["motion"] = {"rolling_distance": "15 mm", **motion}
+    return resolve("lead_in", raw, "quick")
+
+
+def test_a_lead_in_starts_each_pass_before_the_track_on_the_track_steps():
+    """The lead-in (whole rolling steps, rounded up) moves where the pass starts; the track's
+    own steps, its middle and the windows its metrics read stay where they are without one."""
+    from runin.models.rolling import solve as rolling
+    plain, derived = _smooth()
+    led, _ = _smooth(lead_in_half_widths=15)
+    b, (x0, x1, dx) = derived["contact_size_estimate"], rolling.track(plain, derived)
+    assert plain["motion"]["lead_in_distance"] == 0.0 and rolling.track(led, derived) == (x0, x1, dx)
+    lead = x0 - rolling.rolled_from(led, derived)
+    assert 15 * b <= lead < 15 * b + dx and lead / dx == pytest.approx(round(lead / dx), abs=1e-9)
+    start = [step.x for step in rolling.program(led, derived)]
+    assert start[0] == pytest.approx(x0 - lead) and start[-1] == x1
+    positions, middle = rolling.rolled_positions(plain, derived)
+    led_positions, led_middle = rolling.rolled_positions(led, derived)
+    assert led_positions[led_middle] == pytest.approx(positions[middle], abs=1e-9)
+    assert np.allclose(led_positions[-len(positions):], positions, atol=1e-9)
+
+
+def test_a_lead_in_that_leaves_no_room_on_the_block_is_refused_naming_the_key():
+    raw = yaml.safe_load((scn.ROOT / "config" / "scenarios" / "ch3_rolling_smooth.yaml").read_text())
+    raw.pop("sweep")
+    raw["load"].update(interference_ratio=9)
+    raw["geometry"]["width"] = "20 mm"
+    raw["motion"]["lead_in_half_widths"] = 15
+    with pytest.raises(scn.ScenarioError) as error:
+        resolve("lead_in", raw, "quick")
+    assert error.value.key == "motion.rolling_distance" and "lead-in" in str(error.value)
+    raw["motion"]["lead_in_distance"] = "1 mm"
+    with pytest.raises(scn.ScenarioError) as error:
+        resolve("lead_in", raw, "quick")
+    assert error.value.key == "motion.lead_in_half_widths"

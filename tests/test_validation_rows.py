@@ -38,3 +38,14 @@ def test_every_row_has_a_kind_and_the_restating_checks_are_consistency():
                      "load carried by asperities and film at one separation (N)", "Ra of a synthetic surface (mm)"):
         assert kinds[quantity] == "consistency", quantity
     assert kinds["wear depth after 100 km (mm)"] == "validation"  # against the worn-pin asymptote
+
+
+def test_a_sweep_member_has_its_scenarios_checks():
+    """ch3_rolling_smooth's members are checked for a steady track middle: within 3 % passes,
+    a drift of 5 % fails."""
+    steady = {"plastic_depth_first_quarter_um": 2.00, "plastic_depth_last_quarter_um": 2.04}
+    rows = validation.static_rows("ch3_rolling_smooth__load.interference_ratio-9", steady)
+    assert len(rows) == 1 and rows[0]["pass"] and rows[0]["kind"] == "consistency"
+    drifting = dict(steady, plastic_depth_last_quarter_um=1.90)
+    assert not validation.static_rows("ch3_rolling_smooth__load.interference_ratio-9", drifting)[0]["pass"]
+    assert validation.static_rows("val_kogut_etsion__load.interference_ratio-1", steady) == []

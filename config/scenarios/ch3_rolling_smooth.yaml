@@ -1,16 +1,20 @@
 # Thesis section 3.3, Table 3.3, Fig. 3.8-3.13: a rigid cylinder rolls, frictionless, three
 # passes over the hardening aluminium at constant interference omega* = 1, 3, 6, 9
 # (omega = 1.98, 5.94, 11.88, 17.82 um in the thesis), unloading between passes.
-# Assumptions: the block and hardening of ch3_repeated_static; the thesis' 15 mm track (52
-# to 156 contact half widths of the Hertz estimate, 45 to 215 of Table 3.3). A track of 30
-# half widths, which SPEC allows where the track middle rolls steadily, leaves the middle
-# shallower at omega* = 3 and 6 (benchmarks/rolling_track_study.csv, docs/performance.md).
+# Assumptions: the hardening and the 10 mm depth of ch3_repeated_static's block; the
+# thesis' 15 mm track (52 to 156 contact half widths of the Hertz estimate, 45 to 215 of
+# Table 3.3). A track of 30 half widths, which SPEC allows where the track middle rolls
+# steadily, leaves the middle shallower at omega* = 3 and 6 (benchmarks/rolling_track_study.csv).
+# Each pass rolls a lead-in of 20 b before the track, on a block 60 mm long instead of the
+# thesis' 20 mm: at omega* = 9 the wave of material the cylinder pushes ahead builds over the
+# first 20 to 30 b, and within a block depth of the block's ends the force falls
+# (benchmarks/rolling_steadiness.csv, docs/method.md: Lead-in).
 model: rolling_contact
 dimension: plane_strain
 geometry:
   kind: cylinder_on_flat
   radius: 4.76 mm
-  width: 20 mm
+  width: 60 mm
   depth: 10 mm
 material:
   E: 70 GPa
@@ -23,6 +27,7 @@ load:
   passes: 3
 motion:
   rolling_distance: 15 mm
+  lead_in_half_widths: 20
 # Full resolution: 4 elements per contact half width b and rolling steps of 0.0625 b: the
 # step, not the mesh, sets the residual depth, and the profile default step of 0.25 b leaves
 # it shallow (benchmarks/rolling_step_study.csv, omega* = 9; docs/performance.md). Quick: b/6,

@@ -127,6 +127,9 @@ properties:
     properties:
       rolling_distance: {$ref: "#/$defs/quantity"}
       rolling_half_widths: {type: number, exclusiveMinimum: 0}
+      # rolled before the track each pass, so that the track rolls past the entry transient
+      lead_in_distance: {$ref: "#/$defs/quantity"}
+      lead_in_half_widths: {type: number, minimum: 0}
       sliding_distance: {$ref: "#/$defs/quantity"}
       revolutions: {type: number}
       velocity_1: {$ref: "#/$defs/quantity"}

@@ -77,6 +77,29 @@ $defs:
           ratios: {$ref: "#/$defs/ratios"}
           half_widths: {type: number, exclusiveMinimum: 0, description: "the short track [contact half widths]"}
           thesis_track_mm: {type: number, exclusiveMinimum: 0, description: "the thesis' track [mm]"}
+      rolling_steadiness:
+        type: object
+        required: [ratio, elements, step_fraction, bin_mm, runs]
+        additionalProperties: false
+        properties:
+          ratio: {type: number, exclusiveMinimum: 0, description: "interference ratio omega*"}
+          elements: {type: number, exclusiveMinimum: 0, description: "elements per contact half width b"}
+          step_fraction: {type: number, exclusiveMinimum: 0, description: "rolling step [b]"}
+          track_mm: {type: number, exclusiveMinimum: 0, description: "the track [mm] (default: the scenario's)"}
+          bin_mm: {type: number, exclusiveMinimum: 0, description: "bins of the plastic depth along x [mm]"}
+          runs:
+            type: object
+            minProperties: 1
+            propertyNames: {pattern: "^[a-z][a-z0-9_]*$"}
+            additionalProperties:
+              type: object
+              required: [width]
+              additionalProperties: false
+              properties:
+                width: {type: string, description: the block's length (a length with its unit)}
+                lead_in_half_widths: {type: number, minimum: 0}
+                force_of: {type: string, description: the run whose force at the track middle this run rolls at}
+                track_mm: {type: number, exclusiveMinimum: 0, description: "this run's track [mm]"}
       rough_grid_study:
         type: object
         required: [scenario, points_per_pitch]

@@ -32,7 +32,7 @@ QUANTITY_KINDS = {
     "material.E": "stress", "material.yield_stress": "stress", "material.hardness": "stress",
     "material.hardening.modulus": "stress", "counterface.E": "stress",
     "load.interference": "length",
-    "motion.rolling_distance": "length", "motion.sliding_distance": "length",
+    "motion.rolling_distance": "length", "motion.lead_in_distance": "length", "motion.sliding_distance": "length",
     "motion.velocity_1": "velocity", "motion.velocity_2": "velocity", "motion.duration": "time",
     "motion.rotation_time": "time",
     "wear.specific_wear_rate": "wear_rate", "wear.printed_specific_wear_rate": "wear_rate", "lubricant.viscosity": "viscosity",

@@ -29,6 +29,9 @@ def scenario_case(name: str, load: dict, profile: str = "full", **blocks) -> tup
     solver=...), and the scenario's quick overrides of those blocks with them."""
     raw = shipped(name)
     raw.pop("sweep", None)
+    if {"normal_force", "interference", "interference_ratio"} & set(load):  # the load given replaces the file's
+        raw["load"] = {key: value for key, value in raw["load"].items()
+                       if key not in ("normal_force", "interference", "interference_ratio")}
     raw["load"].update(load, passes=1)
     raw.update(blocks)
     raw["quick"] = {key: value for key, value in raw.get("quick", {}).items() if key.split(".")[0] not in blocks}
@@ -42,11 +45,14 @@ def smooth_case(ratio: float, half_widths: float, profile: str = "full", **block
     return case, derived
 
 
-def roll_pass(case: dict, derived: dict) -> tuple[dict, pd.DataFrame, pd.DataFrame, int, float]:
-    """Roll `case` (one pass) in a scratch folder: the pass's metrics (rolling.collect), the
-    solver's steps, the surface after lift-off, the DOFs and the wall time [s]."""
-    with tempfile.TemporaryDirectory() as folder:
-        run = Path(folder)
+def roll_pass(case: dict, derived: dict,
+              folder: Path | None = None) -> tuple[dict, pd.DataFrame, pd.DataFrame, int, float]:
+    """Roll `case` (one pass) in `folder` (default: a scratch folder): the pass's metrics
+    (rolling.collect), the solver's steps, the surface after lift-off, the DOFs and the wall
+    time [s]."""
+    with tempfile.TemporaryDirectory() as scratch:
+        run = Path(folder or scratch)
+        run.mkdir(parents=True, exist_ok=True)
         start = time.perf_counter()
         rolling.solve(case, derived, run, run / "freefem.log")
         wall = time.perf_counter() - start

@@ -80,6 +80,13 @@ STATIC_CHECKS["ch4_pin_hegadekatte"] = [
           "friction.frictionless_axis_max_von_mises_MPa", "friction.hertz_axis_max_von_mises_MPa",
           "Johnson 1985, eq. 3.46 (Hertz stresses on the axis)", 0.03),
 ]
+STATIC_CHECKS["ch3_rolling_smooth"] = [
+    Check("plastic depth after the last pass, last against first quarter of the track's middle half (um)",
+          "plastic_depth_last_quarter_um", "plastic_depth_first_quarter_um",
+          "steady rolling: the plastic state does not drift along the track's middle (bound 3 %; the surface "
+          "sinking also carries the elastic field of the track's ends: benchmarks/rolling_steadiness.csv)",
+          0.03, "consistency"),
+]
 STABLE_ARCHARD = "stable explicit Archard integration: no node-to-node checkerboard (issue bound 10 %)"
 for _case in ("ch4_pin_hegadekatte", "ch4_pin_aisi52100"):
     STATIC_CHECKS.setdefault(_case, []).append(
@@ -90,9 +97,10 @@ for _case in ("ch4_pin_hegadekatte", "ch4_pin_aisi52100"):
 def static_rows(name: str, metrics: dict) -> list[dict]:
     """Rows of a scenario's checks from its summary metrics (dotted names reach nested ones).
     A check whose metric or reference the run did not write is a failed row: the table never
-    passes by leaving a comparison out."""
+    passes by leaving a comparison out. A sweep member (`<scenario>__<key>-<value>`) has its
+    scenario's checks."""
     rows = []
-    for check in STATIC_CHECKS.get(name, []):
+    for check in STATIC_CHECKS.get(name, STATIC_CHECKS.get(name.split("__")[0], [])):
         value = get(metrics, check.metric)
         reference = None if isinstance(check, Limit) else get(metrics, check.reference)
         if value is None or (reference is None and not isinstance(check, Limit)):

@@ -35,28 +35,46 @@ def cylinder_defaults(name: str, case: dict, profile: str) -> dict:
     sized = {key: key in case.get("mesh", {}) for key in ("contact_size", "zone_depth", "grading")}
     derived = static_defaults(name, case, profile)
     b = derived["contact_size_estimate"]
-    distance = track_length(name, case, b, "'2 mm'")
+    distance = track_length(name, case, b, "'2 mm'") + 2.0 * lead_in(name, case, b)  # the track centred on the block
     if distance + 8.0 * b > case["geometry"]["width"]:
-        raise ScenarioError(name, "motion.rolling_distance", distance,
-                            f"expected a track that leaves 4 contact widths to each side of the block "
-                            f"(width {case['geometry']['width']:.4g} mm)")
+        raise ScenarioError(name, "motion.rolling_distance", case["motion"]["rolling_distance"],
+                            f"expected a lead-in and track that leave 4 contact widths to each side of the block "
+                            f"(width {case['geometry']['width']:.4g} mm, lead-in "
+                            f"{case['motion']['lead_in_distance']:.4g} mm)")
     case["solver"].setdefault("rolling_step_fraction", PROFILES[profile]["rolling_step_fraction"])
     if rough != "none":
         rough_block_defaults(name, case, derived, sized)
     return derived
 
 
+def in_half_widths(name: str, case: dict, distance: str, half_widths: str, half_width: float) -> None:
+    """motion.<half_widths> times the contact half width (3D: radius) of the Hertz estimate,
+    `half_width` [mm], becomes motion.<distance> (the resolved scenario keeps the distance)."""
+    motion = case.setdefault("motion", {})
+    if half_widths in motion:
+        if distance in motion:
+            raise ScenarioError(name, f"motion.{half_widths}", motion[half_widths],
+                                f"give motion.{distance} or motion.{half_widths}, not both")
+        motion[distance] = motion.pop(half_widths) * half_width
+
+
 def track_length(name: str, case: dict, half_width: float, example: str) -> float:
     """The rolled track per pass [mm]: motion.rolling_distance, or motion.rolling_half_widths
-    times the contact half width (3D: radius) of the Hertz estimate, `half_width` [mm], which
-    then becomes motion.rolling_distance (the resolved scenario keeps the distance only)."""
-    motion = case.get("motion", {})
-    if "rolling_half_widths" in motion:
-        if "rolling_distance" in motion:
-            raise ScenarioError(name, "motion.rolling_half_widths", motion["rolling_half_widths"],
-                                "give motion.rolling_distance or motion.rolling_half_widths, not both")
-        motion["rolling_distance"] = motion.pop("rolling_half_widths") * half_width
+    (in_half_widths of `half_width` [mm])."""
+    in_half_widths(name, case, "rolling_distance", "rolling_half_widths", half_width)
     return required(name, case, "motion.rolling_distance", f"{example}, or motion.rolling_half_widths: 30")
+
+
+def lead_in(name: str, case: dict, half_width: float) -> float:
+    """The distance rolled before the track each pass [mm] (none by default): the rolled
+    path's entry transient lies there, and the track's metrics start after it.
+    motion.lead_in_distance, or motion.lead_in_half_widths (in_half_widths of `half_width`)."""
+    in_half_widths(name, case, "lead_in_distance", "lead_in_half_widths", half_width)
+    motion = case["motion"]
+    motion.setdefault("lead_in_distance", 0.0)
+    if motion["lead_in_distance"] < 0.0:
+        raise ScenarioError(name, "motion.lead_in_distance", motion["lead_in_distance"], "expected a length >= 0")
+    return motion["lead_in_distance"]
 
 
 def ball_defaults(name: str, case: dict, profile: str) -> dict:
@@ -80,7 +98,7 @@ def ball_defaults(name: str, case: dict, profile: str) -> dict:
     solver.setdefault("load_steps", 2 if profile == "quick" else 4)
     derived = static_defaults(name, case, profile)
     a, mesh, geometry = derived["contact_size_estimate"], case["mesh"], case["geometry"]
-    distance = track_length(name, case, a, "'0.3 mm'")
+    distance = track_length(name, case, a, "'0.3 mm'") + 2.0 * lead_in(name, case, a)  # a zone symmetric about 0
     if is_rough(case):
         sample = spec["correlation_length"] / 8.0
         unit = 4.0 * sample  # the quick element: both profiles mesh and draw the same strip

@@ -1,6 +1,8 @@
 """The meshes of a rolling contact: the whole block with a fine zone over the track (mm)."""
 from __future__ import annotations
 
+import math
+
 from ...meshing import BlockMeshSpec, BodyMeshSpec
 
 
@@ -15,10 +17,18 @@ def track(case: dict, derived: dict) -> tuple[float, float, float]:
     return -0.5 * length, 0.5 * length, step
 
 
+def rolled_from(case: dict, derived: dict) -> float:
+    """Where each pass starts rolling [mm]: the lead-in (motion.lead_in_distance) before the
+    track's start, rounded up to whole rolling steps, so that the track's steps fall where
+    they fall without one."""
+    x0, _, step = track(case, derived)
+    return x0 - step * math.ceil(case["motion"].get("lead_in_distance", 0.0) / step - 1e-9)
+
+
 def mesh_spec(case: dict, derived: dict) -> BodyMeshSpec:
-    """The whole block; a fine zone over the track and two contact widths beyond it."""
+    """The whole block; a fine zone over the lead-in and the track and two contact widths beyond."""
     geometry, mesh = case["geometry"], case["mesh"]
-    x0, x1, _ = track(case, derived)
+    x0, x1 = rolled_from(case, derived), track(case, derived)[1]
     margin = 2.0 * derived["contact_size_estimate"]
     return BodyMeshSpec(x_min=-0.5 * geometry["width"], x_max=0.5 * geometry["width"], depth=geometry["depth"],
                         zone=(x0 - margin, x1 + margin), h_contact=mesh["contact_size"],

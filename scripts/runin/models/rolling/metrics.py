@@ -18,6 +18,8 @@ def rolling_metrics(case: dict, derived: dict, per_pass: dict, ratio: float = 0.
     final = passes[-1]
     metrics = {"passes": passes, "max_equivalent_plastic_strain": final["max_equivalent_plastic_strain"],
                "residual_depth_um": final["residual_depth_um"], "dofs": per_pass["dofs"],
+               "residual_depth_first_quarter_um": final["residual_depth_first_quarter_um"],
+               "residual_depth_last_quarter_um": final["residual_depth_last_quarter_um"],
                "fresh_Ra_um": per_pass["fresh_Ra_um"], "Ra_um": final["Ra_um"],
                "contact_half_width_estimate_mm": derived["contact_size_estimate"],
                "rolling_step_mm": per_pass["rolling_step_mm"],
@@ -25,6 +27,10 @@ def rolling_metrics(case: dict, derived: dict, per_pass: dict, ratio: float = 0.
                "running_in": verdicts, "running_in_criterion": "plastic_strain_increment",
                "running_in_end": verdicts["plastic_strain_increment"], "running_in_unit": "passes",
                "running_in_ratio": ratio}
+    for key in ("plastic_depth_um", "plastic_depth_first_quarter_um", "plastic_depth_last_quarter_um"):
+        value = final.get(key)  # plane strain, where the last pass saved its field (plastic_depth)
+        if value is not None and not math.isnan(value):
+            metrics[key] = value
     if "summits" in per_pass:  # a rough 3D strip: its highest summits in the rolled band
         metrics["summits"] = per_pass["summits"]
     if "wear_depth_um" in final:  # rolling with slip: the wear after the last revolution

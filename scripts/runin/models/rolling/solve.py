@@ -31,7 +31,8 @@ from ...roughness import Surface, gaussian, summit_labels
 from ...scenario import is_rough
 from ...solver_io import Body, Control, Mirror, Step, write_height_map, write_program
 from ..static_contact.solve import body_profile, solver_options
-from .mesh import block_spec, is_3d, mesh_spec, track
+from .mesh import block_spec, is_3d, mesh_spec, rolled_from, track
+from .plastic_depth import plastic_depths
 
 
 def strip_map(case: dict, derived: dict) -> tuple[np.ndarray, float, float, float]:
@@ -79,15 +80,16 @@ def shown_passes(passes: int) -> list[int]:
 
 
 def program(case: dict, derived: dict) -> list[Step]:
-    """Every pass: ramp to the load at the track start, roll to its end, lift off; the fields
-    are saved with the counterface nearest the middle and after lift-off (shown passes)."""
+    """Every pass: ramp to the load at the lead-in's start (the track's, without one), roll to
+    the track's end, lift off; the fields are saved with the counterface nearest the track
+    middle and after lift-off (shown passes)."""
     load = case["load"]
     control = "force" if "normal_force" in load else "displacement"
     peak = load["normal_force"] if control == "force" else load["interference"]
     code, n_load = Control[control.upper()], case["solver"]["load_steps"]
     size = derived["contact_size_estimate"]
     guess = size**2 / (2.0 * case["geometry"]["radius"])
-    x0, x1, _ = track(case, derived)
+    x0, x1 = rolled_from(case, derived), track(case, derived)[1]
     positions, middle = rolled_positions(case, derived)
     steps, shown = [], shown_passes(load["passes"])
     for cycle in range(1, load["passes"] + 1):
@@ -99,9 +101,10 @@ def program(case: dict, derived: dict) -> list[Step]:
 
 
 def rolled_positions(case: dict, derived: dict) -> tuple[np.ndarray, int]:
-    """The counterface positions of a pass's rolling steps [mm], and the index of the one
-    nearest the track middle."""
-    x0, x1, dx = track(case, derived)
+    """The counterface positions of a pass's rolling steps over the lead-in and the track
+    [mm], and the index of the one nearest the track middle."""
+    _, x1, dx = track(case, derived)
+    x0 = rolled_from(case, derived)
     positions = np.append(np.arange(x0 + dx, x1, dx), x1)
     return positions, int(np.argmin(np.abs(positions)))
 
@@ -179,8 +182,9 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
     middle and after lift-off; 3D: the strip, with y_mm) and the per-pass metrics: residual
     depth and profile change (rms, both against the fresh surface and the previous pass; 3D:
     over the rolled band |y| <= a), the residual depth of the middle half's first and last
-    quarters (how steadily its middle rolled), Ra of the residual profile (3D: along the
-    path y = 0), plastic strain and its increment; over a rough strip also the lowering of
+    quarters (how steadily its middle rolled), in plane strain the same three of the plastic
+    depth (plastic_record), Ra of the residual profile (3D: along the path y = 0), plastic
+    strain and its increment; over a rough strip also the lowering of
     its five highest summits in the band beyond the band's mean sinking; with wear (rolling with
     slip) the deepest wear and the band's mean wear, and in the history the revolutions (passes),
     the slid distance slip x rolled, the time rolled / V1 and the deepest wear; and the rolling
@@ -201,6 +205,7 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
         for step, heights, state in ((loaded, z_loaded, True), (int(row["step"]), z, False)):
             profiles.append(profile_rows(nodes, step, int(row["cycle"]), state, heights))
         per_pass.append(pass_record(case, row, nodes, z, previous, fresh))
+        per_pass[-1].update(plastic_record(case, derived, run_dir / f"field_{int(row['step']):04d}.vtu"))
         previous = z
     table = pd.DataFrame(per_pass)
     table["plastic_strain_increment"] = table["max_equivalent_plastic_strain"].diff().fillna(
@@ -309,6 +314,20 @@ def pass_record(case: dict, row: pd.Series, nodes: pd.DataFrame, z: np.ndarray, 
         record.update(wear_depth_um=1e3 * float(row["max_wear_mm"]),
                       mean_wear_depth_um=float(np.mean(nodes["wear_um"].to_numpy()[rolled])))
     return record
+
+
+def plastic_record(case: dict, derived: dict, vtu: Path) -> dict:
+    """In plane strain, the plastic depth [um] (runin.models.rolling.plastic_depth) of the
+    track's middle half and of its first and last quarters, from a pass's lift-off field
+    (none where the pass saved no field, or in 3D)."""
+    if is_3d(case) or not vtu.exists():
+        return {}
+    x0, x1, _ = track(case, derived)
+    eighth = 0.125 * (x1 - x0)
+    windows = {"plastic_depth_um": (x0 + 2 * eighth, x1 - 2 * eighth),
+               "plastic_depth_first_quarter_um": (x0 + 2 * eighth, x0 + 3 * eighth),
+               "plastic_depth_last_quarter_um": (x1 - 3 * eighth, x1 - 2 * eighth)}
+    return plastic_depths(vtu, case["material"]["nu"], windows)
 
 
 def summit_positions(nodes: pd.DataFrame, fresh: FreshTrack) -> dict:

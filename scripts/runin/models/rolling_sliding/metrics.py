@@ -40,6 +40,7 @@ def rolling_sliding_metrics(case: dict, derived: dict, history: pd.DataFrame, re
                                                          float(bem_first["max_pressure_MPa"])),
         "bem_max_pressure_MPa": float(bem_final["max_pressure_MPa"]),
         "bem_max_pressure_difference": relative(float(final["max_pressure_MPa"]), float(bem_final["max_pressure_MPa"])),
+        "bem_wear_depth_um": float(bem_final["wear_depth_um"]),
         "bem_wear_depth_difference": relative(float(final["wear_depth_um"]), float(bem_final["wear_depth_um"])),
         "max_pressure_oscillation_ratio": float(history["pressure_oscillation_ratio"].max()),
         "remesh_max_pressure_change": float(remesh["max_pressure_change"].abs().max()) if len(remesh) else 0.0,
