@@ -64,7 +64,7 @@ BENCHMARKS = {
                                "force along the track, and the residual depth and the plastic depth of the first and "
                                "last quarter of its middle half",
                                STUDIES.format("rolling_steadiness")),
-    "rolling_steadiness_profiles.csv": ("Convergence studies", "Residual sinking and force along the rolled path",
+    "rolling_steadiness_profiles.csv": ("Convergence studies", "Residual sinking, plastic depth and force along the rolled path",
                                         "the profiles of the steadiness study (x from the track middle)",
                                         STUDIES.format("rolling_steadiness")),
     "rough_grid_study.csv": ("Convergence studies", "Grid of the rough ball",

@@ -333,6 +333,11 @@ def benchmark_table(root: Path, name: str) -> str:
         frame = aggregate_timings(frame)
     elif name == "rolling_track_profiles.csv":
         frame = track_profiles(frame)
+    elif name == "rolling_steadiness_profiles.csv":  # the figure draws them
+        grouped = frame.groupby(["run", "quantity"], sort=False)
+        frame = pd.DataFrame({"points": grouped.size(), "x_min_mm": grouped["x_mm"].min(),
+                              "x_max_mm": grouped["x_mm"].max(), "min": grouped["value"].min(),
+                              "max": grouped["value"].max()}).reset_index()
     elif name == "ehl_check.csv":  # the comparison; the CSV holds the groups, films and timings too
         frame = frame[["point", "law", "M", "L", "central_um", "central_vs_moes", "central_vs_pan_hamrock",
                        "minimum_um", "minimum_vs_pan_hamrock", "minimum_vs_dowson_higginson", "spike_X",
