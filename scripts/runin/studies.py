@@ -38,9 +38,18 @@ def scenario_case(name: str, load: dict, profile: str = "full", **blocks) -> tup
     return resolve(name, raw, profile)
 
 
+#: The block of the step, track and cost studies of ch3_rolling_smooth: the thesis' 20 mm
+#: long block without a lead-in, on which their tables were measured (the scenario itself
+#: rolls a lead-in on a 60 mm block: benchmarks/rolling_steadiness.csv).
+THESIS_BLOCK = {"geometry": {"kind": "cylinder_on_flat", "radius": "4.76 mm", "width": "20 mm", "depth": "10 mm"},
+                "motion": {"rolling_distance": "15 mm"}}
+
+
 def smooth_case(ratio: float, half_widths: float, profile: str = "full", **blocks) -> tuple[dict, dict]:
-    """scenario_case of ch3_rolling_smooth over a track of `half_widths` contact half widths."""
-    case, derived = scenario_case("ch3_rolling_smooth", {"interference_ratio": ratio}, profile, **blocks)
+    """scenario_case of ch3_rolling_smooth on THESIS_BLOCK over a track of `half_widths`
+    contact half widths."""
+    case, derived = scenario_case("ch3_rolling_smooth", {"interference_ratio": ratio}, profile,
+                                  **{**THESIS_BLOCK, **blocks})
     case["motion"]["rolling_distance"] = half_widths * derived["contact_size_estimate"]
     return case, derived
 

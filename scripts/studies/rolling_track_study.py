@@ -2,8 +2,8 @@
 pipeline's 30-half-width track give what the thesis' 15 mm track gives?
 
 Rule rolling_track_row rolls one omega* one pass (quick profile: b/6, steps of 0.5 b) over
-`half_widths` contact half widths b or over the thesis' track, on the thesis' 10 x 20 mm
-block (config/studies.yaml); rule rolling_track_study gathers them into
+`half_widths` contact half widths b or over the thesis' track (config/studies.yaml), on the
+thesis' 10 x 20 mm block without a lead-in (runin.studies.THESIS_BLOCK); rule rolling_track_study gathers them into
 rolling_track_study.csv: DOFs, the pipeline's residual depth (mean sinking of the middle half
 of the track after lift-off), the residual depth at the track middle (within 1 b of it), how
 much it varies along the middle half (first and last eighth of the track) [um], the contact
