@@ -13,12 +13,13 @@ from conftest import ROOT
 
 STUDY_RULES = {"solve_scaling", "rolling_steps", "rolling_step_row", "rolling_step_study", "rolling_track_row",
                "rolling_track_study", "rough_grid_study", "rolling_3d_steps", "ehl_check",
-               "lubrication_sensitivity"}
+               "lubrication_sensitivity", "rolling_steadiness_row", "rolling_steadiness"}
 #: The files of benchmarks/ that the studies produce (the others: whole-run timings).
 PUBLISHED = {"solve_scaling.csv", "solve_scaling.png", "rolling_steps.csv", "rolling_step_study.csv",
              "rolling_step_study_rough2d.csv", "rolling_step_study_rough3d.csv", "rolling_step_study_jamari.csv",
              "rolling_track_study.csv", "rolling_track_profiles.csv", "rough_grid_study.csv", "ehl_check.csv",
-             "lubrication_sensitivity.csv", "lubrication_sensitivity.png"}
+             "lubrication_sensitivity.csv", "lubrication_sensitivity.png", "rolling_steadiness.csv",
+             "rolling_steadiness_profiles.csv", "rolling_steadiness.png"}
 
 
 def snakemake(results, *args):
@@ -54,6 +55,7 @@ def test_studies_targets_plan_every_study(dry_run):
     assert jobs["rolling_track_row"] == sum(2 * len(studies["rolling_track_study"]["ratios"])
                                             for studies in sets.values())
     assert jobs["solve_scaling"] == jobs["rough_grid_study"] == jobs["rolling_3d_steps"] == jobs["ehl_check"] == 2
+    assert jobs["rolling_steadiness_row"] == sum(len(studies["rolling_steadiness"]["runs"]) for studies in sets.values())
 
 
 def test_publish_copies_the_cited_tables_only(dry_run):
@@ -80,3 +82,21 @@ def test_quick_solve_scaling_runs(tmp_path):
     assert found["dofs"].is_monotonic_increasing and (found["freefem_s"] > 0).all()
     assert (found["load_steps"] == 2).all()
     assert (tmp_path / "studies_quick" / "solve_scaling.png").stat().st_size > 0
+
+
+@pytest.mark.slow
+def test_quick_steadiness_study_changes_one_thing_per_run(tmp_path):
+    """The quick set's three runs: the force-controlled run rolls at the force the
+    interference run carried at its track middle, the lead-in run starts before the track,
+    and every run reports the plastic depth beside the sinking."""
+    table = tmp_path / "studies_quick" / "rolling_steadiness.csv"
+    snakemake(tmp_path, str(table))
+    found = pd.read_csv(table).set_index("run")
+    forced, plain = found.loc["long_block_force_control"], found.loc["long_block"]
+    assert forced["control"] == "force" and plain["control"] == "interference"
+    assert forced["force_at_track_start_N_per_mm"] == pytest.approx(plain["force_at_track_middle_N_per_mm"], rel=1e-6)
+    assert plain["lead_in_mm"] == 0.0 and found.loc["long_block_lead_in", "lead_in_mm"] > 0.0
+    assert (found["plastic_depth_um"] > 0).all() and (found["residual_depth_um"] > 0).all()
+    profiles = pd.read_csv(tmp_path / "studies_quick" / "rolling_steadiness_profiles.csv")
+    assert set(profiles["quantity"]) == {"residual_sinking_um", "plastic_depth_um", "force_N_per_mm"}
+    assert (tmp_path / "studies_quick" / "rolling_steadiness.png").stat().st_size > 0
