@@ -49,3 +49,7 @@ def test_a_sweep_member_has_its_scenarios_checks():
     drifting = dict(steady, plastic_depth_last_quarter_um=1.90)
     assert not validation.static_rows("ch3_rolling_smooth__load.interference_ratio-9", drifting)[0]["pass"]
     assert validation.static_rows("val_kogut_etsion__load.interference_ratio-1", steady) == []
+    elastic = {"plastic_depth_first_quarter_um": 0.0, "plastic_depth_last_quarter_um": 0.0}
+    assert validation.static_rows("ch3_rolling_smooth__load.interference_ratio-1", elastic)[0]["pass"]
+    yielding = dict(elastic, plastic_depth_last_quarter_um=0.1)
+    assert not validation.static_rows("ch3_rolling_smooth__load.interference_ratio-1", yielding)[0]["pass"]

@@ -5,6 +5,7 @@ The tolerances are those the test suite asserts (tests/test_static_contact.py).
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import pandas as pd
@@ -139,9 +140,10 @@ KINDS = ("validation", "consistency")
 
 
 def comparison(scenario, quantity, value, reference, source, tolerance, kind: str = "validation") -> dict:
-    """A value against its reference: passes where the relative error is within tolerance."""
+    """A value against its reference: passes where the relative error is within tolerance (a
+    zero reference is met by zero only: an elastic pass's plastic depths, say)."""
     value, reference = float(value), float(reference)
-    error = (value - reference) / reference
+    error = (value - reference) / reference if reference != 0.0 else (0.0 if value == 0.0 else math.inf)
     return {"scenario": scenario, "quantity": quantity, "pipeline": value, "reference": reference,
             "source": source, "error": error, "tolerance": tolerance,
             "criterion": f"|error| <= {tolerance:.3g}", "pass": bool(abs(error) <= tolerance), "kind": kind}
