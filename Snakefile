@@ -33,8 +33,11 @@ rule all:
     default_target: True
 
 
+LEFT_OUT = left_out_of_thesis()
+
+
 onsuccess:
-    if left_out_of_thesis():
-        print(f"runin: this run left out the thesis scenarios {', '.join(left_out_of_thesis())}; "
+    if LEFT_OUT:
+        print(f"runin: this run left out the thesis scenarios {', '.join(LEFT_OUT)}; "
               f"`snakemake --cores 2 --config run=thesis` runs every thesis scenario "
               f"(docs/performance.md: wall time per scenario).")

@@ -57,14 +57,14 @@ def roll(settings: dict, label: str, force: float | None, folder: Path) -> tuple
     run = settings["runs"][label]
     case, derived = run_case(settings, run, force)
     first, steps, surface, dofs, wall = roll_pass(case, derived, folder)
-    x0, x1, _ = rolling.track(case, derived)
-    rolled = steps[(steps["control"] != Control.LIFT_OFF) & (steps["counterface_x_mm"] > rolling.rolled_from(case, derived))]
+    (x0, x1, _), start = rolling.track(case, derived), rolling.rolled_from(case, derived)
+    rolled = steps[(steps["control"] != Control.LIFT_OFF) & (steps["counterface_x_mm"] > start)]
     force_at = {where: float(np.interp(x, rolled["counterface_x_mm"], rolled["force"]))
                 for where, x in (("start", x0), ("middle", 0.5 * (x0 + x1)), ("end", x1))}
     first_quarter, last_quarter = first["residual_depth_first_quarter_um"], first["residual_depth_last_quarter_um"]
     row = {"run": label, "interference_ratio": settings["ratio"], "block_length_mm": case["geometry"]["width"],
            "control": "force" if force is not None else "interference",
-           "lead_in_mm": x0 - rolling.rolled_from(case, derived), "track_mm": x1 - x0,
+           "lead_in_mm": x0 - start, "track_mm": x1 - x0,
            **{f"force_at_track_{where}_N_per_mm": value for where, value in force_at.items()},
            "residual_depth_um": first["residual_depth_um"], "first_quarter_of_middle_um": first_quarter,
            "last_quarter_of_middle_um": last_quarter, "last_to_first_quarter_change": last_quarter / first_quarter - 1,
@@ -74,13 +74,13 @@ def roll(settings: dict, label: str, force: float | None, folder: Path) -> tuple
            "plastic_depth_last_to_first_quarter_change":
                first["plastic_depth_last_quarter_um"] / first["plastic_depth_first_quarter_um"] - 1,
            "dofs": dofs, "wall_s": wall}
-    inside = (surface["x_mm"] >= rolling.rolled_from(case, derived)) & (surface["x_mm"] <= x1)
+    inside = (surface["x_mm"] >= start) & (surface["x_mm"] <= x1)
     along = pd.DataFrame({"run": label, "x_mm": surface["x_mm"][inside], "quantity": "residual_sinking_um",
                           "value": -1e3 * surface["uy_mm"][inside]})
     loads = pd.DataFrame({"run": label, "x_mm": rolled["counterface_x_mm"], "quantity": "force_N_per_mm",
                           "value": rolled["force"]})
     lift_off = int(steps.loc[steps["control"] == Control.LIFT_OFF, "step"].iloc[0])
-    edges = np.arange(rolling.rolled_from(case, derived), x1 + 1e-9, settings["bin_mm"])
+    edges = np.arange(start, x1 + 1e-9, settings["bin_mm"])
     bins = {f"{lo:.6f}": (lo, hi) for lo, hi in zip(edges[:-1], edges[1:])}
     depths = plastic_depths(folder / f"field_{lift_off:04d}.vtu", case["material"]["nu"], bins)
     plastic = pd.DataFrame({"run": label, "x_mm": [0.5 * (lo + hi) for lo, hi in bins.values()],
