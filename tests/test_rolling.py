@@ -78,12 +78,13 @@ def test_the_rough_rows_run_in_as_the_thesis_shows(rough_rolling2d_results):
     assert sinking[summit] > 1.5 * sinking.mean() > 0
 
 
-def test_force_controlled_rolling_converges_where_the_translated_start_cycles(tmp_path):
+def test_force_controlled_rolling_keeps_its_translated_starts(tmp_path):
     """ch3_rolling_smooth's hardening aluminium rolled at a prescribed 350 N/mm in steps of
     half a contact half width (4 elements per half width) on the thesis' 20 mm block without
-    a lead-in: the second rolling step's translated start (newton.idp) cycles in its active
-    set; the step is solved again untranslated, and every step of the pass ends at the
-    prescribed force."""
+    a lead-in: every step of the pass ends at the prescribed force, and no translated start
+    (newton.idp) is abandoned. From the translated state alone the second rolling step cycled
+    in its active set and was solved again untranslated; the compliance correction of the
+    translated state closes the contact gaps that made it cycle."""
     from runin.models.rolling import solve as rolling
     from runin.studies import THESIS_BLOCK
     raw = yaml.safe_load((scn.ROOT / "config" / "scenarios" / "ch3_rolling_smooth.yaml").read_text())
@@ -102,7 +103,7 @@ def test_force_controlled_rolling_converges_where_the_translated_start_cycles(tm
     rolled = loaded[loaded["counterface_x_mm"] != loaded["counterface_x_mm"].iloc[0]]
     assert len(rolled) >= 12 and np.abs(rolled["force"] / 350.0 - 1.0).max() < 1e-8
     profile = histories.read_solver_profile(tmp_path)
-    assert 1 <= int(profile["translated_starts_abandoned"]) <= 3
+    assert int(profile["translated_starts_abandoned"]) == 0
 
 
 def _roll_rough_row(fraction: float, folder) -> tuple[dict, int]:
