@@ -59,6 +59,29 @@ run_sets:
     - ch5_lubricated_case2
     - ch5_jamari_rolling_sliding
     - appB_rough_indentation
+# Halving studies (runin.halving): with `--config halving=true` each scenario of the run with a
+# headline metric below (a key of its summary.json `metrics`) runs again with its element size
+# halved and with its increment or step halved, and {results}/halving.csv gives the changes;
+# `publish_halving` (same --config) copies it to benchmarks/. Sweeps and the rough and rolling
+# families are not listed yet (docs/performance.md says which scenarios have a study).
+halving: false
+headline:
+  ch3_hertz_line: max_pressure_MPa
+  ch3_critical_line: contact_half_width_mm
+  ch3_repeated_static: residual_depth_um
+  val_sphere_on_flat: max_pressure_MPa
+  val_sphere_on_flat_3d: max_pressure_MPa
+  val_pin_on_flat: max_pressure_MPa
+  ch4_giwm_hegadekatte: wear_depth_um
+  ch4_giwm_aisi52100: wear_depth_um
+  ch4_pin_hegadekatte: wear_depth_um
+  ch4_pin_aisi52100: wear_depth_um
+  ch4_pin_podra: wear_depth_um
+  ch5_fe_table51: wear_depth_um
+  ch5_fe_table51_rigid: wear_depth_um
+  ch5_fe_table52: wear_depth_um
+  ch5_lubricated_case1: Ra_um
+  ch5_lubricated_case2: Ra_um
 # full: thesis resolution; quick: coarse meshes and few load steps (tests, smoke runs).
 profile: full
 # Sparse direct solver of the contact solves: mumps (fast; runs agree to round-off) or

@@ -22,6 +22,7 @@ os.environ["RUNIN_DIRECT_SOLVER"] = config.get("direct_solver", "mumps")
 sys.path.insert(0, str(ROOT / "scripts"))
 
 from runin import models  # noqa: E402
+from runin import halving  # noqa: E402
 from runin import scenario as scn  # noqa: E402
 from runin.code_deps import code_of  # noqa: E402
 from runin.resolve import resolve  # noqa: E402
@@ -58,13 +59,31 @@ def _load_scenarios():
             members = scn.sweep_members(expanded, name) if expanded[name].get("sweep") else [name]
             names.extend(members)
         resolved = {name: resolve(name, expanded[name], PROFILE) for name in names}
+        halved = _halving_variants(expanded, names, resolved) if str(config.get("halving")).lower() == "true" else []
     except scn.ScenarioError as error:
         sys.stderr.write(f"runin: invalid input: {error}\n")
         sys.exit(1)
-    return expanded, names, resolved
+    return expanded, names, resolved, halved
 
 
-SCENARIOS, RUN, RESOLVED = _load_scenarios()
+def _halving_variants(expanded, names, resolved):
+    """With `halving: true`: the halving variants (runin.halving) of every run scenario with
+    a `headline:` metric, added to `expanded` and `resolved`; their names."""
+    headline = config.get("headline") or {}
+    for name in headline:
+        scn.check_name(name, "headline")
+        if name not in expanded:
+            raise scn.ScenarioError(name, "headline", name, "no such scenario")
+    halved = []
+    for name in (n for n in names if n in headline):
+        for variant, raw in halving.variants(name, expanded[name], resolved[name][0]).items():
+            expanded[variant] = raw
+            resolved[variant] = resolve(variant, raw, PROFILE)
+            halved.append(variant)
+    return halved
+
+
+SCENARIOS, RUN, RESOLVED, HALVED = _load_scenarios()
 SWEEPS = {name: scn.sweep_members(SCENARIOS, name) for name in RUN_NAMES if SCENARIOS[name].get("sweep")}
 
 
@@ -97,7 +116,7 @@ def is_sweep_member(name):
 def names_of(fam):
     """Regular expression matching the names of the run scenarios of the family `fam` (a
     rule's wildcard constraint: each family has its own rules for the same output files)."""
-    names = [name for name in RUN if family(name) == fam]
+    names = [name for name in RUN + HALVED if family(name) == fam]
     return "|".join(re.escape(name) for name in names) if names else "(?!)"
 
 
@@ -137,7 +156,15 @@ def final_outputs():
     outputs += [f"{RESULTS}/{name}/sweep_validation.png" for name in sweeps_of("static_contact")]
     outputs += [f"{RESULTS}/{name}/giwm_sweep.png" for name in sweeps_of("giwm_rolling_sliding")]
     outputs.append(f"{RESULTS}/validation.html")
+    if HALVED:
+        outputs.append(f"{RESULTS}/halving.csv")
     return outputs
+
+
+def halving_summaries():
+    """summary.json of each run scenario with a headline metric and of its halving variants."""
+    bases = [name for name in RUN if name in (config.get("headline") or {})]
+    return [f"{RESULTS}/{name}/summary.json" for name in bases + HALVED]
 
 
 # --------------------------------------------------------------------------- static contact

@@ -268,6 +268,42 @@ rule scenario_timings:
         "../scripts/studies/scenario_timings.py"
 
 
+rule halving:
+    """`snakemake --cores 2 --config halving=true` (any run set): halving.csv, each run
+    scenario with a `headline:` metric beside its variants with the element size and the
+    step halved (runin.halving); `publish_halving` copies it to benchmarks/."""
+    input:
+        summaries=halving_summaries(),
+        code=code("scripts/studies/halving_table.py"),
+    output:
+        table=f"{RESULTS}/halving.csv",
+    params:
+        headline=lambda wc: {name: metric for name, metric in (config.get("headline") or {}).items() if name in RUN},
+        variants=HALVED,
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    script:
+        "../scripts/studies/halving_table.py"
+
+
+rule publish_halving:
+    """The halving table of a finished `halving=true` run (give the same --config) into
+    benchmarks/halving.csv, stamped, and the pages rewritten (docs_pages.publish)."""
+    input:
+        f"{RESULTS}/halving.csv",
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    run:
+        from docs_pages import publish
+
+        publish(input, ROOT)
+
+
 # It writes into the working copy: never submitted to a cluster.
 localrules:
     publish_studies,
+    publish_halving,

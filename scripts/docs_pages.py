@@ -394,22 +394,42 @@ def headline(rows: pd.DataFrame, reference: str) -> str:
     return f"{r['quantity']}: {number(r['pipeline'])} vs {number(r['reference'])} ({percent(r['error'])})"
 
 
+HALVING = "benchmarks/halving.csv"
+
+
+def halving_cells(root: Path) -> dict[str, str]:
+    """scenario -> its halving study in a cell: the headline metric and its relative change
+    with the element size and with the step halved (benchmarks/halving.csv, where stamped)."""
+    if HALVING not in load_stamps(root):
+        return {}
+    cells = {}
+    for r in pd.read_csv(root / HALVING).itertuples():
+        changes = [f"{what} {percent(change)}" for what, change in (("mesh", r.mesh_change), ("step", r.step_change))
+                   if not pd.isna(change)]
+        cells[r.scenario] = f"{r.metric}: {', '.join(changes)}"
+    return cells
+
+
 def scenario_table(root: Path = ROOT) -> str:
     frame, meta = validation(root)
     base, times, stamps = frame["scenario"].map(base_name), wall_times(root), load_stamps(root)
+    studies = halving_cells(root)
     rows = []
     for name, path in scenario_files(root).items():
         mine = frame[base == name]
         time = times.get(name)
         rows.append([f"`{name}`", thesis_section(path), status(mine, name in meta["run"]),
                      seconds(time) if time is not None else "not measured",
-                     headline(mine, thesis_reference(path))])
+                     headline(mine, thesis_reference(path)), studies.get(name, "not studied")])
     sources = ", ".join(f"`{t}` ({stamp(stamps[t])})" for t in TIMINGS if t in stamps)
     note = (f"Status and headline: the first check of `{SNAPSHOT}` ({meta['profile']} profile, {stamp(meta)}; "
             f"all rows in [docs/validation.md](docs/validation.md)), else the thesis' own figure. Job time: the "
-            f"scenario's jobs summed at the full profile, from {sources} (two jobs at a time).")
+            f"scenario's jobs summed at the full profile, from {sources} (two jobs at a time). Halving: the change "
+            f"of the scenario's headline metric with the element size and with the step halved"
+            + (f", from `{HALVING}` ({stamp(stamps[HALVING])})" if HALVING in stamps else "") + ".")
     return "\n".join([BEGIN, GENERATED, "", table(["scenario", "thesis", "status", "job time (s)",
-                                                   "headline: pipeline vs reference"], rows), "", note, END])
+                                                   "headline: pipeline vs reference", "halving"], rows),
+                      "", note, END])
 
 
 def readme_with_table(readme: str, block: str) -> str:

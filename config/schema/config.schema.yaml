@@ -31,3 +31,12 @@ properties:
   scenarios:
     type: object
     description: extra scenario definitions (name -> scenario), merged over config/scenarios/
+  halving:
+    enum: [true, false, "true", "false"]
+    description: >-
+      also run each scenario of the run with a headline metric with its element size and with
+      its step halved, and write the halving table (runin.halving)
+  headline:
+    type: object
+    additionalProperties: {type: string}
+    description: scenario -> its headline metric (a key of summary.json metrics), for the halving study

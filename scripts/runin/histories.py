@@ -33,6 +33,15 @@ def read_info(run_dir: Path) -> dict:
             (line.split() for line in (Path(run_dir) / "info.txt").read_text().splitlines())}
 
 
+def scenario_dofs(folder: Path) -> int | None:
+    """DOFs of a scenario's FreeFEM runs (results/<name>/): the static solve, the rolling run,
+    or the largest wear-block mesh; None for a model without FreeFEM runs."""
+    work = Path(folder) / "work"
+    runs = [work / "primary", work / "rolling", *sorted((work / "wear").glob("block_*/fe"))]
+    found = [read_info(run)["ndof"] for run in runs if (run / "info.txt").exists()]
+    return max(found) if found else None
+
+
 def read_solver_profile(run_dir: Path) -> dict[str, float]:
     """The solver's solver_profile.txt: its counters (return maps, factorisations, steps cut
     back, ...) and CPU seconds, by name."""

@@ -11,22 +11,13 @@ import pandas as pd
 from runin import histories
 
 
-def dofs(folder: Path) -> int | None:
-    """DOFs of the scenario's FreeFEM runs: the static solve, the rolling run, or the largest
-    wear-block mesh."""
-    work = folder / "work"
-    runs = [work / "primary", work / "rolling", *sorted((work / "wear").glob("block_*/fe"))]
-    found = [histories.read_info(run)["ndof"] for run in runs if (run / "info.txt").exists()]
-    return max(found) if found else None
-
-
 def scenario_row(path: Path) -> dict:
     """The row of the scenario whose summary.json is `path`."""
     summary = json.loads(path.read_text())
     t = summary["runtime_s"]
     return {"scenario": summary["scenario"], "total_s": t["total"], "freefem_s": t["freefem"],
             "meshing_s": t["meshing"], "outside_freefem_share": t["outside_freefem_share"],
-            "solves": t["solves"], "dofs": dofs(path.parent),
+            "solves": t["solves"], "dofs": histories.scenario_dofs(path.parent),
             "freefem_s_per_solve": t["freefem"] / t["solves"] if t["solves"] else None,
             # wear loops: the Archard increments and the rest of the time outside FreeFEM
             "increments": t.get("increments"), "wear_update_s": t.get("wear_update"),

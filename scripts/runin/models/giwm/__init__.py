@@ -4,3 +4,8 @@ from .defaults import defaults  # noqa: F401  (the face the registry calls)
 
 #: A member of a rolling-sliding sweep is drawn with its sweep (giwm_sweep), not alone.
 PLOTS = {"giwm_sliding": ["wear"], "giwm_rolling_sliding": ["wear"]}
+
+
+def halving(case: dict) -> dict[str, dict[str, float]]:
+    """The halving study's variant (runin.halving): half the wear increment (no mesh)."""
+    return {"halved_step": {"solver.wear_step_fraction": 0.5}}

@@ -10,3 +10,9 @@ PLOTS = {"sliding_wear": ["wear", "pressure_distributions"]}
 def figures(case: dict) -> list[str]:
     """The pin's plots, and the friction traction's effect where the scenario has friction."""
     return PLOTS["sliding_wear"] + (["friction"] if case.get("friction") else [])
+
+
+def halving(case: dict) -> dict[str, dict[str, float]]:
+    """The halving study's variants (runin.halving): twice the elements per contact radius,
+    and half the wear step (the Archard increment's share of the stable step)."""
+    return {"halved_mesh": {"mesh.elements_per_contact": 2}, "halved_step": {"solver.wear_step_fraction": 0.5}}

@@ -12,3 +12,12 @@ def figures(case: dict) -> list[str]:
     rough body's maps."""
     return (PLOTS["static_contact"] + (["mesh_study"] if case["mesh"].get("study") else [])
             + (ROUGH_PLOTS if rough_indentation(case) else []))
+
+
+def halving(case: dict) -> dict[str, dict[str, float]]:
+    """The halving study's variants (runin.halving): twice the elements per contact size, and
+    for a plastic body (more than one load step) twice the load and unload steps."""
+    found = {"halved_mesh": {"mesh.elements_per_contact": 2}}
+    if case["solver"]["load_steps"] > 1:
+        found["halved_step"] = {"solver.load_steps": 2, "solver.unload_steps": 2}
+    return found

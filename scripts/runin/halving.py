@@ -1,0 +1,90 @@
+"""Halving studies: is a scenario's headline metric converged at the resolution it runs?
+
+A scenario of the run with a headline metric (config.yaml `headline:`, a key of its
+summary.json `metrics`) runs, with `--config halving=true`, twice more through its own
+rules: with its element size halved (`<name>__halved_mesh`) and with its increment or step
+halved (`<name>__halved_step`). Which keys those are, and by what they are multiplied, its
+model package says (`halving(case)`: variant -> {dotted key of the resolved case: factor});
+a model without that function has no halving study. The table gives the metric at the
+scenario's resolution and each variant's relative change; under 3 % (issue criterion: halving
+changes the headline by under 3 %) counts as converged.
+"""
+from __future__ import annotations
+
+import copy
+import json
+from pathlib import Path
+
+import pandas as pd
+
+from . import models
+from .histories import scenario_dofs
+from .scenario import ScenarioError, get, put
+
+#: The variants of a halving study, in the order of the table's columns.
+VARIANTS = ("halved_mesh", "halved_step")
+#: The largest relative change of the headline under halving that counts as converged.
+CONVERGED = 0.03
+
+
+def variant_name(name: str, variant: str) -> str:
+    return f"{name}__{variant}"
+
+
+def variants(name: str, raw: dict, case: dict) -> dict[str, dict]:
+    """The halving variants of scenario `name` (its file's text `raw`, its resolved `case`):
+    variant name -> scenario text, each the file's text with the keys of its model package's
+    halving(case) set to the resolved value times the factor. Raises ScenarioError when the
+    model has no halving study."""
+    package = models.package(models.family(case))
+    if not hasattr(package, "halving"):
+        raise ScenarioError(name, "headline", name, f"no halving study for the model of this scenario "
+                                                    f"({models.family(case)}): drop it from `headline:`")
+    found = {}
+    for variant, keys in package.halving(case).items():
+        member = copy.deepcopy(raw)
+        member.pop("sweep", None)
+        for key, factor in keys.items():
+            value = get(case, key)
+            if value is None:
+                raise ScenarioError(name, key, None, "expected a resolved value to halve (model package halving())")
+            put(member, key, type(value)(value * factor))
+        found[variant_name(name, variant)] = member
+    return found
+
+
+def _metric(summary: dict, metric: str) -> float:
+    value = get(summary["metrics"], metric)
+    if not isinstance(value, (int, float)):
+        raise KeyError(f"{summary['scenario']}: headline metric {metric!r} is {value!r} in summary.json")
+    return float(value)
+
+
+def row(results: Path, name: str, metric: str, variant_names: list[str]) -> dict:
+    """The table's row of scenario `name`: its headline metric and DOFs, and for each variant
+    that ran (`variant_names`) its value, its relative change and its DOFs."""
+    base = _metric(json.loads((results / name / "summary.json").read_text()), metric)
+    dofs = scenario_dofs(results / name)
+    found = {"scenario": name, "metric": metric, "value": base, "dofs": dofs}
+    changes = []
+    for variant in VARIANTS:
+        label = variant.removeprefix("halved_")
+        if variant_name(name, variant) not in variant_names:
+            found.update({f"{label}_halved": None, f"{label}_change": None, f"{label}_dofs": None})
+            continue
+        folder = results / variant_name(name, variant)
+        value = _metric(json.loads((folder / "summary.json").read_text()), metric)
+        variant_dofs = scenario_dofs(folder)
+        if variant == "halved_mesh" and not (variant_dofs or 0) > (dofs or 0):
+            raise ValueError(f"{name}: halving the element size left {variant_dofs} DOFs against {dofs}: "
+                             "its model's halving() key does not set this scenario's mesh")
+        change = (value - base) / abs(base) if base else value - base
+        changes.append(abs(change))
+        found.update({f"{label}_halved": value, f"{label}_change": change, f"{label}_dofs": variant_dofs})
+    found["converged"] = bool(changes) and max(changes) < CONVERGED
+    return found
+
+
+def table(results: Path, headline: dict[str, str], variant_names: list[str]) -> pd.DataFrame:
+    """One row per scenario of `headline` (scenario -> metric)."""
+    return pd.DataFrame([row(results, name, metric, variant_names) for name, metric in headline.items()])
