@@ -62,8 +62,9 @@ run_sets:
 # Halving studies (runin.halving): with `--config halving=true` each scenario of the run with a
 # headline metric below (a key of its summary.json `metrics`) runs again with its element size
 # halved and with its increment or step halved, and {results}/halving.csv gives the changes;
-# `publish_halving` (same --config) copies it to benchmarks/. Sweeps and the rough and rolling
-# families are not listed yet (docs/performance.md says which scenarios have a study).
+# `publish_halving` (same --config) copies it to benchmarks/. Not listed: the sweeps, the rough
+# and rolling families (no halving study yet), and val_pin_on_flat, whose contact elements
+# (0.75 um) are already at the 0.4 um floor of FreeFEM's gmsh reader in 2D.
 halving: false
 headline:
   ch3_hertz_line: max_pressure_MPa
@@ -71,7 +72,6 @@ headline:
   ch3_repeated_static: residual_depth_um
   val_sphere_on_flat: max_pressure_MPa
   val_sphere_on_flat_3d: max_pressure_MPa
-  val_pin_on_flat: max_pressure_MPa
   ch4_giwm_hegadekatte: wear_depth_um
   ch4_giwm_aisi52100: wear_depth_um
   ch4_pin_hegadekatte: wear_depth_um
