@@ -63,8 +63,8 @@ run_sets:
 # headline metric below (a key of its summary.json `metrics`) runs again with its element size
 # halved and with its increment or step halved, and {results}/halving.csv gives the changes;
 # `publish_halving` (same --config) copies it to benchmarks/. Not listed: the sweeps, the rough
-# and rolling families (no halving study yet), and val_pin_on_flat, whose contact elements
-# (0.75 um) are already at the 0.4 um floor of FreeFEM's gmsh reader in 2D.
+# and rolling families (no halving study yet), and val_pin_on_flat and ch4_pin_hegadekatte,
+# whose contact elements (0.75 um) are already at the 0.4 um floor of FreeFEM's gmsh reader.
 halving: false
 headline:
   ch3_hertz_line: max_pressure_MPa
@@ -74,7 +74,6 @@ headline:
   val_sphere_on_flat_3d: max_pressure_MPa
   ch4_giwm_hegadekatte: wear_depth_um
   ch4_giwm_aisi52100: wear_depth_um
-  ch4_pin_hegadekatte: wear_depth_um
   ch4_pin_aisi52100: wear_depth_um
   ch4_pin_podra: wear_depth_um
   ch5_fe_table51: wear_depth_um
