@@ -79,8 +79,8 @@ headline:
   ch5_fe_table51: wear_depth_um
   ch5_fe_table51_rigid: wear_depth_um
   ch5_fe_table52: wear_depth_um
-  ch5_lubricated_case1: Ra_um
-  ch5_lubricated_case2: Ra_um
+  ch5_lubricated_case1: running_in_end
+  ch5_lubricated_case2: running_in_end
 # full: thesis resolution; quick: coarse meshes and few load steps (tests, smoke runs).
 profile: full
 # Sparse direct solver of the contact solves: mumps (fast; runs agree to round-off) or
