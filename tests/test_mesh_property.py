@@ -193,8 +193,8 @@ def test_a_pin_that_cannot_be_meshed_is_refused_naming_the_key(dimension, width,
     ("ch3_ball_rough3d", {"mesh.zone_depth": "2 mm"}, "mesh.zone_depth"),
     ("ch4_pin_hegadekatte", {"mesh.wear_zone_factor": 200}, "mesh.wear_zone_factor"),  # the zone past the pin
     ("ch3_rolling_rough2d", {"geometry.depth": "1 um"}, "geometry.depth"),  # the valleys below the bottom
-    ("ch3_hertz_line", {"mesh.contact_size": "0.3 um"}, "mesh.contact_size"),  # triangles FreeFEM refuses
-    ("ch3_hertz_line", {"mesh.study": {"width_fractions": [0.001]}}, "mesh.study"),
+    ("ch3_hertz_line", {"mesh.contact_size": "0.3 nm"}, "mesh.contact_size"),  # triangles FreeFEM refuses
+    ("ch3_hertz_line", {"mesh.study": {"width_fractions": [1.0e-6]}}, "mesh.study"),
 ])
 def test_a_body_that_cannot_be_meshed_is_refused_naming_the_key(name, overrides, key):
     raw = shipped(name, **overrides)

@@ -116,3 +116,15 @@ def test_the_writers_write_the_documented_formats(tmp_path):
     sio.write_height_map(heights, -1.0, -2, 0.5, tmp_path / "map.txt")
     assert (tmp_path / "map.txt").read_text() == "2 3 -1.0 -2.0 0.5 0.5\n" + "".join(
         f"{v}\n" for v in [0.0, 3.0, 1.0, 4.0, 2.0, 5.0])  # x fastest
+
+
+def test_the_2d_mesh_reader_scales_back_by_the_writers_factor():
+    """runin.meshing writes 2D mesh files in micrometres; freefem/include/mesh2d.idp, which
+    every 2D driver reads them through, multiplies the coordinates by the inverse."""
+    from runin.meshing import MSH_SCALE_2D
+    text = (ROOT / "freefem" / "include" / "mesh2d.idp").read_text()
+    factor = re.search(r"movemesh\(Th, \[x\*([0-9.e+-]+), y\*([0-9.e+-]+)\]\)", text)
+    assert float(factor.group(1)) == float(factor.group(2)) == 1.0 / MSH_SCALE_2D
+    for driver in ("contact2d.edp", "compliance2d.edp", "mesh_check.edp"):
+        source = (ROOT / "freefem" / driver).read_text()
+        assert "READMESH2D(Th, meshFile)" in source and "gmshload(" not in source, driver

@@ -7,6 +7,7 @@ import importlib
 import importlib.util
 
 from . import models
+from .meshing import MSH_SCALE_2D
 from .scenario import QUANTITY_KINDS, ScenarioError, get
 
 
@@ -21,9 +22,10 @@ def mesh_specs(case: dict, derived: dict) -> list[tuple[object, object, dict]]:
 
 
 #: The smallest contact element of a 2D mesh [mm]: FreeFEM's reader of gmsh meshes (gmshload)
-#: stops at a triangle under 1e-8 mm^2, and gmsh makes some of 0.07 to 0.3 h^2 (measured on
-#: the shipped meshes; the finest, val_kogut_etsion at omega* = 1, has h = 0.00048 mm).
-MIN_CONTACT_SIZE_2D = 4e-4
+#: stops at a triangle under 1e-8 in the file's units, gmsh makes some of 0.07 to 0.3 h^2
+#: (measured on the shipped meshes), and the files are in micrometres (meshing.MSH_SCALE_2D):
+#: 0.4 um would be the floor in millimetres, 0.4 nm is in micrometres.
+MIN_CONTACT_SIZE_2D = 4e-4 / MSH_SCALE_2D
 
 
 def _mm(value: float) -> str:
@@ -71,8 +73,8 @@ def _check_body_spec(name: str, case: dict, spec, profile, keys: dict) -> None:
         key = keys.get("contact_size", "mesh.contact_size")
         raise ScenarioError(name, key, _mm(spec.h_contact) if key == "mesh.contact_size" else get(case, key),
                             f"expected contact elements of at least {_mm(MIN_CONTACT_SIZE_2D)} in 2D: FreeFEM's "
-                            "reader of gmsh meshes refuses triangles under 1e-8 mm^2, and gmsh makes some of a "
-                            "tenth of the element size squared")
+                            "reader of gmsh meshes refuses triangles under 1e-8 um^2 (the files' unit), and gmsh "
+                            "makes some of a tenth of the element size squared")
     if spec.zone[1] > spec.x_max:
         raise ScenarioError(name, keys["zone"], _shown(case, keys["zone"]),
                             f"expected a fine zone within the body: it reaches {_mm(spec.zone[1] - spec.x_min)} "

@@ -146,13 +146,21 @@ def build_body_mesh(path: Path, spec: BodyMeshSpec,
         gmsh.finalize()
 
 
+#: The coordinates of a 2D mesh file per millimetre (micrometres): FreeFEM's gmsh reader stops
+#: at a triangle under 1e-8 in the file's units, which in millimetres is one of a 0.4 um
+#: contact element; freefem/include/mesh2d.idp scales the mesh back once read.
+MSH_SCALE_2D = 1000.0
+
+
 def _generate(dim: int, element_type: int, path: Path) -> MeshStats:
-    """Mesh the gmsh model in `dim`, write it to `path` (MSH 2.2) and return its statistics."""
+    """Mesh the gmsh model in `dim`, write it to `path` (MSH 2.2; 2D in micrometres,
+    MSH_SCALE_2D) and return its statistics."""
     import gmsh
 
     for name, value in (("Mesh.MeshSizeExtendFromBoundary", 0), ("Mesh.MeshSizeFromPoints", 0),
                         ("Mesh.MeshSizeFromCurvature", 0), ("Mesh.Algorithm", 6), ("Mesh.Algorithm3D", 1),
-                        ("Mesh.MshFileVersion", 2.2), ("General.NumThreads", 1)):
+                        ("Mesh.MshFileVersion", 2.2), ("General.NumThreads", 1),
+                        ("Mesh.ScalingFactor", MSH_SCALE_2D if dim == 2 else 1.0)):
         gmsh.option.setNumber(name, value)
     gmsh.model.mesh.generate(dim)
     _, tags, _ = gmsh.model.mesh.getNodes()
