@@ -62,9 +62,8 @@ run_sets:
 # Halving studies (runin.halving): with `--config halving=true` each scenario of the run with a
 # headline metric below (a key of its summary.json `metrics`) runs again with its element size
 # halved and with its increment or step halved, and {results}/halving.csv gives the changes;
-# `publish_halving` (same --config) copies it to benchmarks/. Not listed: the sweeps, the rough
-# and rolling families (no halving study yet), and val_pin_on_flat and ch4_pin_hegadekatte,
-# whose contact elements (0.75 um) are already at the 0.4 um floor of FreeFEM's gmsh reader.
+# `publish_halving` (same --config) copies it to benchmarks/. Not listed: the sweeps and the
+# rough and rolling families (no halving study yet).
 halving: false
 headline:
   ch3_hertz_line: max_pressure_MPa
@@ -72,8 +71,10 @@ headline:
   ch3_repeated_static: residual_depth_um
   val_sphere_on_flat: max_pressure_MPa
   val_sphere_on_flat_3d: max_pressure_MPa
+  val_pin_on_flat: max_pressure_MPa
   ch4_giwm_hegadekatte: wear_depth_um
   ch4_giwm_aisi52100: wear_depth_um
+  ch4_pin_hegadekatte: wear_depth_um
   ch4_pin_aisi52100: wear_depth_um
   ch4_pin_podra: wear_depth_um
   ch5_fe_table51: wear_depth_um
