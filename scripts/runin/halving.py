@@ -60,27 +60,40 @@ def _metric(summary: dict, metric: str) -> float:
     return float(value)
 
 
+def _steps(summary: dict) -> int | None:
+    """The increments or steps a scenario's history took (a wear loop, the GIWM, the
+    lubricated model), if its summary counts them."""
+    counts = [summary["metrics"].get("increments"), summary["metrics"].get("steps"),
+              summary.get("runtime_s", {}).get("increments")]
+    return next((int(c) for c in counts if isinstance(c, (int, float))), None)
+
+
 def row(results: Path, name: str, metric: str, variant_names: list[str]) -> dict:
     """The table's row of scenario `name`: its headline metric and DOFs, and for each variant
     that ran (`variant_names`) its value, its relative change and its DOFs."""
-    base = _metric(json.loads((results / name / "summary.json").read_text()), metric)
-    dofs = scenario_dofs(results / name)
-    found = {"scenario": name, "metric": metric, "value": base, "dofs": dofs}
+    summary = json.loads((results / name / "summary.json").read_text())
+    base, dofs, steps = _metric(summary, metric), scenario_dofs(results / name), _steps(summary)
+    found = {"scenario": name, "metric": metric, "value": base, "dofs": dofs, "steps": steps}
     changes = []
     for variant in VARIANTS:
         label = variant.removeprefix("halved_")
         if variant_name(name, variant) not in variant_names:
-            found.update({f"{label}_halved": None, f"{label}_change": None, f"{label}_dofs": None})
+            found.update({f"{label}_halved": None, f"{label}_change": None, f"{label}_dofs": None,
+                          f"{label}_steps": None})
             continue
         folder = results / variant_name(name, variant)
-        value = _metric(json.loads((folder / "summary.json").read_text()), metric)
-        variant_dofs = scenario_dofs(folder)
+        variant_summary = json.loads((folder / "summary.json").read_text())
+        value, variant_dofs, variant_steps = _metric(variant_summary, metric), scenario_dofs(folder), _steps(variant_summary)
         if variant == "halved_mesh" and not (variant_dofs or 0) > (dofs or 0):
             raise ValueError(f"{name}: halving the element size left {variant_dofs} DOFs against {dofs}: "
                              "its model's halving() key does not set this scenario's mesh")
+        if variant == "halved_step" and steps is not None and not variant_steps > steps:
+            raise ValueError(f"{name}: halving the step left {variant_steps} increments against {steps}: "
+                             "its model's halving() keys do not bound this scenario's increment")
         change = (value - base) / abs(base) if base else value - base
         changes.append(abs(change))
-        found.update({f"{label}_halved": value, f"{label}_change": change, f"{label}_dofs": variant_dofs})
+        found.update({f"{label}_halved": value, f"{label}_change": change, f"{label}_dofs": variant_dofs,
+                      f"{label}_steps": variant_steps})
     found["converged"] = bool(changes) and max(changes) < CONVERGED
     return found
 

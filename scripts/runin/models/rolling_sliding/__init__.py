@@ -10,5 +10,8 @@ PLOTS = {"rolling_sliding_wear": ["wear", "pressure_maps", "worn_profiles"]}
 
 def halving(case: dict) -> dict[str, dict[str, float]]:
     """The halving study's variants (runin.halving): twice the elements per Hertz semi-axis,
-    and half the wear step per block."""
-    return {"halved_mesh": {"mesh.elements_per_contact": 2}, "halved_step": {"solver.wear_step_fraction": 0.5}}
+    and the three bounds of the wear increment halved (stability factor, wear cap, longest
+    increment), so that the increment halves whichever bound is active."""
+    return {"halved_mesh": {"mesh.elements_per_contact": 2},
+            "halved_step": {"solver.stability_factor": 0.5, "solver.wear_step_fraction": 0.5,
+                            "solver.increment_fraction": 0.5}}

@@ -14,5 +14,7 @@ def figures(case: dict) -> list[str]:
 
 def halving(case: dict) -> dict[str, dict[str, float]]:
     """The halving study's variants (runin.halving): twice the elements per contact radius,
-    and half the wear step (the Archard increment's share of the stable step)."""
-    return {"halved_mesh": {"mesh.elements_per_contact": 2}, "halved_step": {"solver.wear_step_fraction": 0.5}}
+    and both bounds of the Archard increment halved (the stability factor and the wear cap),
+    so that the increment halves whichever bound is active."""
+    return {"halved_mesh": {"mesh.elements_per_contact": 2},
+            "halved_step": {"solver.stability_factor": 0.5, "solver.wear_step_fraction": 0.5}}
