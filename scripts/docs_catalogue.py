@@ -71,8 +71,8 @@ BENCHMARKS = {
                     "each scenario with a `headline:` metric (`config/config.yaml`) at its resolution, and its "
                     "relative change when the element size and when the increment or step is halved "
                     "(`runin.halving`; converged: both changes under 3 %)",
-                    "`snakemake --cores 2 --config halving=true` of the run the table names, then "
-                    "`publish_halving` with the same --config"),
+                    "`snakemake --cores 2 --config halving=true \"run=[...]\"` with the table's scenarios as "
+                    "the run, then `publish_halving` with the same --config"),
     "rough_grid_study.csv": ("Convergence studies", "Grid of the rough ball",
                              "`ch5_rough_artificial` on Tamaas at 6, 12 and 24 points per pitch, the whole "
                              "2500-revolution loop, with the change against the finest",
