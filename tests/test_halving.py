@@ -29,6 +29,20 @@ def test_a_plastic_static_scenario_halves_its_element_size_and_its_load_steps():
     assert step["mesh"] == case["mesh"] and mesh["solver"] == case["solver"]
 
 
+def test_a_quick_override_of_a_halved_key_does_not_undo_the_halving():
+    """ch3_rolling_smooth's quick profile sets mesh.elements_per_contact (6 against 4): its
+    variant at the quick profile has twice the quick value, and half the rolling step."""
+    raw = shipped("ch3_rolling_smooth")
+    raw.pop("sweep")
+    raw["load"]["interference_ratio"] = 9
+    case, _ = resolve("ch3_rolling_smooth", raw, "quick")
+    found = halving.variants("ch3_rolling_smooth", raw, case)
+    mesh, _ = resolve("m", found["ch3_rolling_smooth__halved_mesh"], "quick")
+    step, _ = resolve("s", found["ch3_rolling_smooth__halved_step"], "quick")
+    assert case["mesh"]["elements_per_contact"] == 6 and mesh["mesh"]["elements_per_contact"] == 12
+    assert step["solver"]["rolling_step_fraction"] == case["solver"]["rolling_step_fraction"] / 2
+
+
 def test_an_elastic_static_scenario_has_no_step_to_halve():
     raw = shipped("ch3_hertz_line")
     case, _ = resolve("ch3_hertz_line", raw, "full")

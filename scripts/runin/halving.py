@@ -34,8 +34,9 @@ def variant_name(name: str, variant: str) -> str:
 def variants(name: str, raw: dict, case: dict) -> dict[str, dict]:
     """The halving variants of scenario `name` (its file's text `raw`, its resolved `case`):
     variant name -> scenario text, each the file's text with the keys of its model package's
-    halving(case) set to the resolved value times the factor. Raises ScenarioError when the
-    model has no halving study."""
+    halving(case) set to the resolved value times the factor, and the file's quick overrides
+    of those keys dropped (at the quick profile they would undo the change). Raises
+    ScenarioError when the model has no halving study."""
     package = models.package(models.family(case))
     if not hasattr(package, "halving"):
         raise ScenarioError(name, "headline", name, f"no halving study for the model of this scenario "
@@ -44,7 +45,9 @@ def variants(name: str, raw: dict, case: dict) -> dict[str, dict]:
     for variant, keys in package.halving(case).items():
         member = copy.deepcopy(raw)
         member.pop("sweep", None)
+        quick = member.get("quick") or {}
         for key, factor in keys.items():
+            quick.pop(key, None)
             value = get(case, key)
             if value is None:
                 raise ScenarioError(name, key, None, "expected a resolved value to halve (model package halving())")
