@@ -161,10 +161,13 @@ def final_outputs():
     return outputs
 
 
+#: run scenario -> its headline metric, for those the halving study covers.
+HEADLINE = {name: metric for name, metric in (config.get("headline") or {}).items() if name in RUN}
+
+
 def halving_summaries():
     """summary.json of each run scenario with a headline metric and of its halving variants."""
-    bases = [name for name in RUN if name in (config.get("headline") or {})]
-    return [f"{RESULTS}/{name}/summary.json" for name in bases + HALVED]
+    return [f"{RESULTS}/{name}/summary.json" for name in list(HEADLINE) + HALVED]
 
 
 # --------------------------------------------------------------------------- static contact

@@ -278,7 +278,7 @@ rule halving:
     output:
         table=f"{RESULTS}/halving.csv",
     params:
-        headline=lambda wc: {name: metric for name, metric in (config.get("headline") or {}).items() if name in RUN},
+        headline=HEADLINE,
         variants=HALVED,
     threads: 1
     resources:

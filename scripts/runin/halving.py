@@ -71,11 +71,16 @@ def _steps(summary: dict) -> int | None:
     return next((int(c) for c in counts if isinstance(c, (int, float))), None)
 
 
+def _measure(folder: Path, metric: str) -> tuple[float, int | None, int | None]:
+    """The headline metric, the DOFs and the increments of the run in `folder`."""
+    summary = json.loads((folder / "summary.json").read_text())
+    return _metric(summary, metric), scenario_dofs(folder), _steps(summary)
+
+
 def row(results: Path, name: str, metric: str, variant_names: list[str]) -> dict:
-    """The table's row of scenario `name`: its headline metric and DOFs, and for each variant
-    that ran (`variant_names`) its value, its relative change and its DOFs."""
-    summary = json.loads((results / name / "summary.json").read_text())
-    base, dofs, steps = _metric(summary, metric), scenario_dofs(results / name), _steps(summary)
+    """The table's row of scenario `name`: its headline metric, DOFs and increments, and for
+    each variant that ran (`variant_names`) the same and its relative change."""
+    base, dofs, steps = _measure(results / name, metric)
     found = {"scenario": name, "metric": metric, "value": base, "dofs": dofs, "steps": steps}
     changes = []
     for variant in VARIANTS:
@@ -84,9 +89,7 @@ def row(results: Path, name: str, metric: str, variant_names: list[str]) -> dict
             found.update({f"{label}_halved": None, f"{label}_change": None, f"{label}_dofs": None,
                           f"{label}_steps": None})
             continue
-        folder = results / variant_name(name, variant)
-        variant_summary = json.loads((folder / "summary.json").read_text())
-        value, variant_dofs, variant_steps = _metric(variant_summary, metric), scenario_dofs(folder), _steps(variant_summary)
+        value, variant_dofs, variant_steps = _measure(results / variant_name(name, variant), metric)
         if variant == "halved_mesh" and not (variant_dofs or 0) > (dofs or 0):
             raise ValueError(f"{name}: halving the element size left {variant_dofs} DOFs against {dofs}: "
                              "its model's halving() key does not set this scenario's mesh")
