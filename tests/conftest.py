@@ -28,10 +28,41 @@ SLOW_FIXTURES = {"quick_results", "pin_results", "rolling_sliding_results", "rou
                  "finished_copy"}
 
 
-def pytest_collection_modifyitems(items):
+#: Fixtures built once and read by many tests (the slow ones, the smoke run, and the module
+#: fixtures of test_docs and test_studies): under pytest-xdist (pytest.ini: -n 2) the tests
+#: that share one run in the same worker, so that no run is built twice.
+SHARED_FIXTURES = SLOW_FIXTURES | {"smoke_results", "rendered", "dry_run"}
+
+
+def fixture_groups(items) -> dict[str, str]:
+    """Each shared fixture's group: the fixtures that one test uses together (as the halving
+    test of the pin uses pin_results and quick_results) are one group, named after them."""
+    parent = {name: name for name in SHARED_FIXTURES}
+
+    def root(name):
+        while parent[name] != name:
+            name = parent[name]
+        return name
+
     for item in items:
-        if SLOW_FIXTURES & set(getattr(item, "fixturenames", ())):
+        used = sorted(SHARED_FIXTURES & set(getattr(item, "fixturenames", ())))
+        for other in used[1:]:
+            parent[root(other)] = root(used[0])
+    members: dict[str, list[str]] = {}
+    for name in sorted(SHARED_FIXTURES):
+        members.setdefault(root(name), []).append(name)
+    return {name: "+".join(members[root(name)]) for name in SHARED_FIXTURES}
+
+
+@pytest.hookimpl(tryfirst=True)  # before xdist's own hook reads the xdist_group marks
+def pytest_collection_modifyitems(config, items):
+    groups = fixture_groups(items)
+    for item in items:
+        used = SHARED_FIXTURES & set(getattr(item, "fixturenames", ()))
+        if SLOW_FIXTURES & used:
             item.add_marker(pytest.mark.slow)
+        if used:
+            item.add_marker(pytest.mark.xdist_group(groups[min(used)]))
 
 
 #: Every test run uses the direct solver that repeats to the last bit, so that runs compare exactly.
