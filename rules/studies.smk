@@ -144,7 +144,7 @@ rule rolling_steadiness:
     input:
         rows=lambda wc: steadiness_rows(wc, "row"),
         profiles=lambda wc: steadiness_rows(wc, "profile"),
-        code=code("scripts/studies/rolling_steadiness.py"),
+        code=code("scripts/studies/rolling_steadiness_report.py"),
     output:
         table=f"{RESULTS}/{{study_set}}/rolling_steadiness.csv",
         profiles=f"{RESULTS}/{{study_set}}/rolling_steadiness_profiles.csv",
@@ -156,7 +156,7 @@ rule rolling_steadiness:
         mem_mb=500,
         runtime=5,
     script:
-        "../scripts/studies/rolling_steadiness.py"
+        "../scripts/studies/rolling_steadiness_report.py"
 
 
 rule rolling_shakedown_row:
@@ -182,7 +182,7 @@ rule rolling_shakedown:
     input:
         rows=lambda wc: shakedown_rows(wc, "row"),
         profiles=lambda wc: shakedown_rows(wc, "profile"),
-        code=code("scripts/studies/rolling_shakedown.py"),
+        code=code("scripts/studies/rolling_shakedown_report.py"),
     output:
         table=f"{RESULTS}/{{study_set}}/rolling_shakedown.csv",
         profiles=f"{RESULTS}/{{study_set}}/rolling_shakedown_profiles.csv",
@@ -194,7 +194,7 @@ rule rolling_shakedown:
         mem_mb=500,
         runtime=5,
     script:
-        "../scripts/studies/rolling_shakedown.py"
+        "../scripts/studies/rolling_shakedown_report.py"
 
 
 rule rough_grid_study:

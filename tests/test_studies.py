@@ -143,3 +143,14 @@ def test_rolling_passes_reads_each_pass_and_counts_an_elastic_pass_as_steady(tmp
     record.pop("plastic_depth_um")
     (tmp_path / "summary.json").write_text(json.dumps(summary))
     assert pass_rows(tmp_path / "summary.json") == []
+
+
+def test_no_run_of_a_study_draws_a_figure():
+    """A study with a job per run draws its figure in the job that gathers them: the code of
+    each run's job (rule *_row) holds no plotting, so that a change to a figure redraws it and
+    rolls no run again (runin.code_deps)."""
+    from runin.code_deps import code_of
+    rules = re.findall(r"^rule (\w+_row):\n(?:.*\n)*?    script:\n\s+\"\.\./(\S+)\"", (ROOT / "rules" / "studies.smk").read_text(), re.M)
+    assert {rule for rule, _ in rules} == {rule for rule in STUDY_RULES if rule.endswith("_row")}
+    for rule, script in rules:
+        assert not [path for path in code_of(script) if path.endswith("/runin/plotting.py")], rule

@@ -21,9 +21,8 @@ Per pass (from the lift-off field, over the middle half of the track, in depth b
 `bin_fraction` a): the plastic shear strain gamma^p = 2 eps_xy^p and its largest depth
 mean with its depth z/a, that peak's increment over the pass, the largest increment of the
 accumulated plastic strain (rolling.collect), the plastic depth, and the residual sigma_xx.
-Rule rolling_shakedown_row rolls one ratio; rule rolling_shakedown gathers them into
-rolling_shakedown.csv (a row per ratio and pass), rolling_shakedown_profiles.csv (the depth
-profiles of gamma^p and of the residual sigma_xx per pass) and rolling_shakedown.png.
+This job (rule rolling_shakedown_row) rolls one ratio; rule rolling_shakedown
+(rolling_shakedown_report.py) gathers the ratios. The verdict per pass: runin.shakedown.
 Units: mm, N/mm, MPa; depths in a.
 """
 
@@ -37,11 +36,10 @@ import pandas as pd
 from runin import analytic, histories
 from runin.models.rolling import solve as rolling
 from runin.models.rolling.plastic_depth import element_fields
-from runin.studies import rows, scenario_case, shipped
+from runin.shakedown import expected, verdict
+from runin.studies import scenario_case, shipped
 from runin.units import to_solver
 
-#: The shakedown limit of frictionless line rolling, p0 / k (Johnson 1985, section 9.4).
-SHAKEDOWN_LIMIT = 4.0
 #: The depth of the profiles [a]: the plastic zone of p0 = 5 k reaches about 2 a.
 PROFILE_DEPTH = 2.0
 
@@ -84,26 +82,6 @@ def depth_profiles(vtu: Path, window: tuple[float, float], a: float, bin_fractio
             for name, values in cells.items()}
     return pd.DataFrame({"depth_to_a": (np.flatnonzero(filled) + 0.5) * bin_fraction,
                          "plastic_shear_strain": mean["plastic_shear_strain"], "sigma_xx_MPa": mean["sigma_xx"]})
-
-
-#: A pass shakes down when the change of the plastic shear strain profile over the last pass
-#: is under this share of the profile the first pass left; it ratchets when the last pass
-#: changes it by at least RATCHET of what the pass before did (the criteria of the shakedown
-#: map in docs/validation.md).
-SHAKEDOWN, RATCHET = 0.10, 0.30
-
-
-def expected(ratio: float) -> str:
-    """What the literature expects at p0 = ratio k: shakedown below the limit, ratchet above."""
-    return "limit" if math.isclose(ratio, SHAKEDOWN_LIMIT) else "shakedown" if ratio < SHAKEDOWN_LIMIT else "ratchet"
-
-
-def verdict(changes: list[float]) -> str:
-    """shakedown, ratchet or decaying, from the rms changes of the plastic shear strain
-    profile per pass (the first: the profile itself)."""
-    if changes[-1] < SHAKEDOWN * changes[0]:
-        return "shakedown"
-    return "ratchet" if changes[-1] >= RATCHET * changes[-2] else "decaying"
 
 
 def surface_shift(folder: Path, steps: list[int], window: tuple[float, float]) -> list[float]:
@@ -149,48 +127,7 @@ def roll(settings: dict, ratio: float, folder: Path) -> tuple[pd.DataFrame, pd.D
                             ignore_index=True)
 
 
-def plot(table: pd.DataFrame, profiles: pd.DataFrame, path: str) -> None:
-    """Per p0/k: the change of the plastic shear strain profile per pass, and the last pass's
-    depth profiles of the plastic shear strain and of the residual sigma_xx / k, beside
-    Melan's best residual at the shakedown limit."""
-    from runin.plotting import plt, save
-
-    fig, (changes, shear, residual) = plt.subplots(1, 3, figsize=(13, 4.2))
-    last = profiles[profiles["pass"] == profiles["pass"].max()]
-    for ratio, group in table.groupby("p0_to_k"):
-        label = f"p0 = {ratio:g} k"
-        changes.semilogy(group["pass"], group["change_to_first_pass"].clip(lower=1e-6), "o-", label=label)
-        mine = last[last["p0_to_k"] == ratio]
-        shear.plot(mine["plastic_shear_strain"], mine["depth_to_a"], label=label)
-        residual.plot(mine["sigma_xx_MPa"] / (group["p0_MPa"].iloc[0] / ratio), mine["depth_to_a"], label=label)
-    depths = np.linspace(0.05, 1.5, 30)
-    melan = [SHAKEDOWN_LIMIT * analytic.melan_line_residual(z)[0] for z in depths]
-    residual.plot(melan, depths, "k--", lw=1, label="Melan, best at p0 = 4 k")
-    changes.axhline(SHAKEDOWN, color="0.5", ls=":", lw=1)
-    changes.set(xlabel="pass", ylabel="rms change of the 2 eps_xy^p profile / pass 1",
-                title=f"per pass (floor 1e-6); dotted: shakedown below {SHAKEDOWN:g}")
-    changes.xaxis.get_major_locator().set_params(integer=True)
-    shear.ticklabel_format(axis="x", style="sci", scilimits=(-2, 2))
-    shear.axhline(0.5, color="0.5", ls=":", lw=1)
-    shear.set(xlabel="plastic shear strain 2 eps_xy^p after the last pass", ylabel="depth z / a",
-              title="dotted: z = 0.5 a, largest |tau_xz| of Hertz")
-    residual.set(xlabel="residual sigma_xx / k after the last pass", ylabel="depth z / a")
-    for axes in (shear, residual):
-        axes.invert_yaxis()
-    for axes in (changes, shear, residual):
-        axes.grid(alpha=0.3)
-        axes.legend(fontsize=8)
-    save(fig, path)
-
-
 if __name__ == "__main__":  # the Snakemake job
-    params = snakemake.params
-    if snakemake.rule == "rolling_shakedown_row":
-        found, along = roll(dict(params.study), float(params.ratio), Path(snakemake.output.run))
-        found.to_csv(snakemake.output.row, index=False)
-        along.to_csv(snakemake.output.profile, index=False, float_format="%.6g")
-    else:
-        rows(snakemake.input.rows).to_csv(snakemake.output.table, index=False)
-        profiles = rows(snakemake.input.profiles)
-        profiles.to_csv(snakemake.output.profiles, index=False, float_format="%.6g")
-        plot(rows(snakemake.input.rows), profiles, snakemake.output.plot)
+    found, along = roll(dict(snakemake.params.study), float(snakemake.params.ratio), Path(snakemake.output.run))
+    found.to_csv(snakemake.output.row, index=False)
+    along.to_csv(snakemake.output.profile, index=False, float_format="%.6g")

@@ -6,8 +6,9 @@ Each run rolls one pass at omega* = `ratio` over the scenario's 15 mm track (or 
 interference estimate) with steps of `step_fraction` b (config/studies.yaml), changing one
 thing at a time: the block's length (`width`), the load control (`force_of`: the run rolls
 at the force that run carried with the cylinder at the track middle), a lead-in rolled
-before the track (`lead_in_half_widths`), the track's length. Rule rolling_steadiness_row rolls one run; rule
-rolling_steadiness gathers them into rolling_steadiness.csv: per run the force at the
+before the track (`lead_in_half_widths`), the track's length. This job (rule
+rolling_steadiness_row) rolls one run; rule rolling_steadiness (rolling_steadiness_report.py)
+gathers them into rolling_steadiness.csv: per run the force at the
 track's start, middle and end [N/mm], the residual depth and the plastic depth
 (runin.models.rolling.plastic_depth) of the first and last quarter of the track's middle
 half [um] and their relative differences, DOFs and wall time [s]; and
@@ -23,7 +24,7 @@ import pandas as pd
 from runin.models.rolling import solve as rolling
 from runin.models.rolling.plastic_depth import plastic_depths
 from runin.solver_io import Control
-from runin.studies import roll_pass, rows, scenario_case, shipped
+from runin.studies import roll_pass, scenario_case, shipped
 
 
 def study_mesh(settings: dict) -> tuple[float, float, float]:
@@ -88,43 +89,10 @@ def roll(settings: dict, label: str, force: float | None, folder: Path) -> tuple
     return row, pd.concat([along, plastic, loads], ignore_index=True)
 
 
-def plot(profiles: pd.DataFrame, table: pd.DataFrame, path: str) -> None:
-    """The residual sinking after the pass, the plastic depth and the force along the rolled
-    path, per run, with the track's middle half marked."""
-    from runin.plotting import plt, save
-
-    fig, (sink, plastic, force) = plt.subplots(3, 1, figsize=(8, 9), sharex=True)
-    for run, group in profiles.groupby("run", sort=False):
-        for axes, quantity in ((sink, "residual_sinking_um"), (plastic, "plastic_depth_um"),
-                               (force, "force_N_per_mm")):
-            line = group[group["quantity"] == quantity].sort_values("x_mm")
-            axes.plot(line["x_mm"], line["value"], lw=1.0, label=run.replace("_", " "))
-    track = float(table["track_mm"].min())
-    for axes in (sink, plastic, force):
-        axes.axvspan(-0.25 * track, 0.25 * track, color="0.9", zorder=0)
-        axes.grid(alpha=0.3)
-    sink.set(ylabel="residual sinking after the pass (um)",
-             title=f"one pass at omega* = {table['interference_ratio'].iloc[0]:g}; grey: the middle half of the "
-                   f"{track:g} mm track")
-    plastic.set(ylabel="plastic depth (um)")
-    force.set(xlabel="x from the track middle (mm)", ylabel="contact force (N/mm)")
-    sink.legend(fontsize=8)
-    save(fig, path)
-
-
 if __name__ == "__main__":  # the Snakemake job
-    params = snakemake.params
-    if snakemake.rule == "rolling_steadiness_row":
-        settings = dict(params.study)
-        label = params.label
-        force = None
-        if "force_of" in settings["runs"][label]:  # the force the named run carried at the track middle
-            force = float(pd.read_csv(snakemake.input.force_of[0])["force_at_track_middle_N_per_mm"].iloc[0])
-        found, along = roll(settings, label, force, Path(snakemake.output.run))
-        pd.DataFrame([found]).to_csv(snakemake.output.row, index=False)
-        along.to_csv(snakemake.output.profile, index=False, float_format="%.6g")
-    else:
-        rows(snakemake.input.rows).to_csv(snakemake.output.table, index=False)
-        profiles = rows(snakemake.input.profiles)
-        profiles.to_csv(snakemake.output.profiles, index=False, float_format="%.6g")
-        plot(profiles, rows(snakemake.input.rows), snakemake.output.plot)
+    settings, label, force = dict(snakemake.params.study), snakemake.params.label, None
+    if "force_of" in settings["runs"][label]:  # the force the named run carried at the track middle
+        force = float(pd.read_csv(snakemake.input.force_of[0])["force_at_track_middle_N_per_mm"].iloc[0])
+    found, along = roll(settings, label, force, Path(snakemake.output.run))
+    pd.DataFrame([found]).to_csv(snakemake.output.row, index=False)
+    along.to_csv(snakemake.output.profile, index=False, float_format="%.6g")
