@@ -69,10 +69,14 @@ def pytest_collection_modifyitems(config, items):
 BITWISE = "direct_solver=umfpack"
 
 #: The scenarios of the quick fixture: every model, at the quick profile. The sliding wear
-#: loop runs as wear_half_steps; ch4_pin_hegadekatte has a fixture of its own (pin_results),
-#: because its 3D friction twin took 170 s of the fixture's 220 s on UMFPACK (17 s on MUMPS).
+#: loop runs as resumable_pin, three blocks of ch4_pin_podra; ch4_pin_hegadekatte has a
+#: fixture of its own (pin_results), because its 3D friction twin took 170 s of the fixture's
+#: 220 s on UMFPACK (17 s on MUMPS).
 QUICK_RUN = ["ch3_hertz_line", "ch3_repeated_static", "user_minimal", "ch4_giwm_aisi52100", "ch5_lubricated_case1",
-             "wear_half_steps", "ch5_giwm_table51", "user_rolling"]
+             "resumable_pin", "ch5_giwm_table51", "user_rolling"]
+#: ch4_pin_podra's wear loop in three blocks (the quick fixture's pin: the killed wear loop
+#: of test_robustness resumes it).
+RESUMABLE_PIN = ("ch4_pin_podra", {"solver.wear_blocks": 3})
 
 
 def half_wear_steps() -> dict:
@@ -134,17 +138,21 @@ def quick_results(tmp_path_factory) -> Results:
     from runin.checks import johnson_case
 
     extra.write_text(yaml.safe_dump({"scenarios": {"user_minimal": MINIMAL_SCENARIO,
-                                                   "wear_half_steps": half_wear_steps(),
+                                                   "resumable_pin": shipped(RESUMABLE_PIN[0], **RESUMABLE_PIN[1]),
                                                    "user_rolling": johnson_case(3.6)}}))
     return _checked_run(folder, QUICK_RUN, "quick", extra)
 
 
 @pytest.fixture(scope="session")
 def pin_results(tmp_path_factory) -> Results:
-    """ch4_pin_hegadekatte at the quick profile with the 3D solves of its friction twin, on
-    MUMPS: no test compares its runs to the last bit (and its wear loop's compliance is
-    UMFPACK's on either setting)."""
-    return _checked_run(tmp_path_factory.mktemp("pin"), ["ch4_pin_hegadekatte"], "quick", bitwise=False)
+    """ch4_pin_hegadekatte at the quick profile with the 3D solves of its friction twin, and
+    its frictionless twin with the wear increment halved (wear_half_steps), on MUMPS: no test
+    compares their runs to the last bit (and the wear loop's compliance is UMFPACK's on
+    either setting)."""
+    folder = tmp_path_factory.mktemp("pin")
+    extra = folder / "extra.yaml"
+    extra.write_text(yaml.safe_dump({"scenarios": {"wear_half_steps": half_wear_steps()}}))
+    return _checked_run(folder, ["ch4_pin_hegadekatte", "wear_half_steps"], "quick", extra, bitwise=False)
 
 
 def shipped(name: str, **overrides) -> dict:

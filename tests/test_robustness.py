@@ -19,23 +19,30 @@ from runin.resolve import resolve
 
 CSVS = ("history.csv", "profiles.csv", "pressure.csv", "stress_depth.csv")
 WALL_TIMES = {"freefem_s", "meshing_s"}  # columns of wall-clock seconds
+#: The quick fixture's scenarios that a killed-run test runs again and compares byte for byte.
+REDONE_ELSEWHERE = {"resumable_pin", "ch3_repeated_static"}
 
 
 def test_two_clean_runs_give_identical_csvs(quick_results, tmp_path):
     """The quick fixture's run list again, into a clean folder: every CSV of every scenario
-    and the validation table equal to the last bit. Its wear loop (wear_half_steps), the
-    longest chain of the list, is left out here: test_killed_wear_loop_resumes_to_the_same_numbers
-    runs it again into a clean folder and compares its CSVs byte for byte."""
-    rerun = [name for name in QUICK_RUN if name != "wear_half_steps"]
+    and the validation table equal to the last bit. Left out here: the wear loop
+    (resumable_pin) and ch3_repeated_static, the longest chains of the list, which
+    test_killed_wear_loop_resumes_to_the_same_numbers and test_killed_run_resumes_to_the_same_numbers
+    run again into clean folders and compare byte for byte."""
+    rerun = [name for name in QUICK_RUN if name not in REDONE_ELSEWHERE]
     done = run_workflow(tmp_path, rerun, configfile=quick_results.folder / "extra.yaml")
     assert done.returncode == 0, done.stderr[-3000:]
     first = sorted(p.relative_to(quick_results.folder) for p in quick_results.folder.rglob("*.csv")
-                   if "work" not in p.parts and p.parts[len(quick_results.folder.parts)] != "wear_half_steps")
+                   if "work" not in p.parts and p.parts[len(quick_results.folder.parts)] not in REDONE_ELSEWHERE)
     second = sorted(p.relative_to(tmp_path) for p in tmp_path.rglob("*.csv") if "work" not in p.parts)
     assert first == second and len(first) > 40
     different = [p for p in first if not filecmp.cmp(quick_results.folder / p, tmp_path / p, shallow=False)]
-    for path in different:  # only the wall times of a run may differ (the mesh study records them)
+    for path in different:  # only the wall times of a run may differ (the mesh study records them),
         one, two = pd.read_csv(quick_results.folder / path), pd.read_csv(tmp_path / path)
+        if len(path.parts) == 1 and "scenario" in one:  # and a run's tables hold the rows of its scenarios
+            one = one[~one["scenario"].str.split("__").str[0].isin(REDONE_ELSEWHERE)].reset_index(drop=True)
+            pd.testing.assert_frame_equal(one, two, check_exact=True)
+            continue
         assert set(one.columns) & WALL_TIMES, f"{path} differs"
         pd.testing.assert_frame_equal(one.drop(columns=list(WALL_TIMES & set(one.columns))),
                                       two.drop(columns=list(WALL_TIMES & set(two.columns))), check_exact=True)
@@ -69,11 +76,10 @@ def test_killed_run_resumes_to_the_same_numbers(quick_results, tmp_path):
 
 
 def test_killed_wear_loop_resumes_to_the_same_numbers(quick_results, tmp_path):
-    """SIGKILL the workflow in the middle of a pin's wear loop (after block 3), start it again:
-    completed blocks are kept, and the CSVs equal those of the uninterrupted run. The pin is
-    the quick fixture's frictionless twin of ch4_pin_hegadekatte (wear_half_steps), so that
-    the run is the wear loop alone, without the 3D friction solves beside it."""
-    name = "wear_half_steps"
+    """SIGKILL the workflow in the middle of a pin's wear loop (after block 1 of 3), start it
+    again: the completed block is kept, and the CSVs equal those of the uninterrupted run of
+    the quick fixture (resumable_pin)."""
+    name = "resumable_pin"
     command = [sys.executable, "-m", "snakemake", "--cores", "1", "--nolock", "--configfile",
                str(quick_results.folder / "extra.yaml"), "--config", "profile=quick", BITWISE,
                f"results={tmp_path}", f"run=[{name}]"]
@@ -81,17 +87,18 @@ def test_killed_wear_loop_resumes_to_the_same_numbers(quick_results, tmp_path):
                                stdin=subprocess.DEVNULL, start_new_session=True)
     wear = tmp_path / name / "work" / "wear"
     deadline = time.time() + 300
-    while not (wear / "block_03" / "state.json").exists() and time.time() < deadline and process.poll() is None:
+    while not (wear / "block_01" / "state.json").exists() and time.time() < deadline and process.poll() is None:
         time.sleep(0.1)
     assert process.poll() is None, "the run ended before it could be killed"
     time.sleep(0.3)
     os.killpg(process.pid, signal.SIGKILL)
     process.wait()
     assert not (tmp_path / name / "summary.json").exists()
-    kept = (wear / "block_02" / "rows.csv").read_bytes()
+    assert not (wear / "block_03" / "state.json").exists(), "the last block ended before the kill"
+    kept = (wear / "block_01" / "rows.csv").read_bytes()
     done = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, stdin=subprocess.DEVNULL)
     assert done.returncode == 0, done.stderr[-3000:]
-    assert (wear / "block_02" / "rows.csv").read_bytes() == kept
+    assert (wear / "block_01" / "rows.csv").read_bytes() == kept
     for csv in ("history.csv", "pressure.csv", "profiles.csv"):
         assert filecmp.cmp(tmp_path / name / csv, quick_results.path(name, csv), shallow=False), csv
 

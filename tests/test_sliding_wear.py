@@ -45,8 +45,8 @@ def test_remeshing_moves_the_pressure_little_and_keeps_the_mesh_sound(pin_result
     assert m["blocks"] == 8 and m["increments"] > 1000
 
 
-def test_halving_the_increments_changes_the_wear_by_under_1_percent(pin_results, quick_results):
-    coarse, fine = pin_results.metrics(PIN), quick_results.metrics("wear_half_steps")
+def test_halving_the_increments_changes_the_wear_by_under_1_percent(pin_results):
+    coarse, fine = pin_results.metrics(PIN), pin_results.metrics("wear_half_steps")
     assert fine["increments"] > 1.8 * coarse["increments"]
     assert fine["wear_depth_um"] == pytest.approx(coarse["wear_depth_um"], rel=0.01)
     assert fine["mean_pressure_MPa"] == pytest.approx(coarse["mean_pressure_MPa"], rel=0.02)
