@@ -78,3 +78,13 @@ def roll_pass(case: dict, derived: dict,
 def rows(files: list[str]) -> pd.DataFrame:
     """The one-row tables of a study's jobs, in the order given."""
     return pd.concat([pd.read_csv(file) for file in files], ignore_index=True)
+
+
+def gather(inputs, outputs) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """A study's runs gathered by its report job: the rows (inputs.rows) and the profiles
+    (inputs.profiles) of every run, written to outputs.table and outputs.profiles and
+    returned (table, profiles)."""
+    table, profiles = rows(inputs.rows), rows(inputs.profiles)
+    table.to_csv(outputs.table, index=False)
+    profiles.to_csv(outputs.profiles, index=False, float_format="%.6g")
+    return table, profiles

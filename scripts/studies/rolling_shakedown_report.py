@@ -8,7 +8,7 @@ import pandas as pd
 
 from runin import analytic
 from runin.shakedown import SHAKEDOWN, SHAKEDOWN_LIMIT
-from runin.studies import rows
+from runin.studies import gather
 
 
 def plot(table: pd.DataFrame, profiles: pd.DataFrame, path: str) -> None:
@@ -46,7 +46,4 @@ def plot(table: pd.DataFrame, profiles: pd.DataFrame, path: str) -> None:
 
 
 if __name__ == "__main__":  # the Snakemake job
-    table, profiles = rows(snakemake.input.rows), rows(snakemake.input.profiles)
-    table.to_csv(snakemake.output.table, index=False)
-    profiles.to_csv(snakemake.output.profiles, index=False, float_format="%.6g")
-    plot(table, profiles, snakemake.output.plot)
+    plot(*gather(snakemake.input, snakemake.output), snakemake.output.plot)

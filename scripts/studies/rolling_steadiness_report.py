@@ -4,10 +4,10 @@ rolling_steadiness.png. A job of its own, so that a change to the figure redraws
 rolling the runs again."""
 import pandas as pd
 
-from runin.studies import rows
+from runin.studies import gather
 
 
-def plot(profiles: pd.DataFrame, table: pd.DataFrame, path: str) -> None:
+def plot(table: pd.DataFrame, profiles: pd.DataFrame, path: str) -> None:
     """The residual sinking after the pass, the plastic depth and the force along the rolled
     path, per run, with the track's middle half marked."""
     from runin.plotting import plt, save
@@ -32,7 +32,4 @@ def plot(profiles: pd.DataFrame, table: pd.DataFrame, path: str) -> None:
 
 
 if __name__ == "__main__":  # the Snakemake job
-    table, profiles = rows(snakemake.input.rows), rows(snakemake.input.profiles)
-    table.to_csv(snakemake.output.table, index=False)
-    profiles.to_csv(snakemake.output.profiles, index=False, float_format="%.6g")
-    plot(profiles, table, snakemake.output.plot)
+    plot(*gather(snakemake.input, snakemake.output), snakemake.output.plot)
