@@ -25,6 +25,7 @@ from runin import models  # noqa: E402
 from runin import halving  # noqa: E402
 from runin import scenario as scn  # noqa: E402
 from runin.code_deps import code_of  # noqa: E402
+from runin.models.static_contact import rough_indentation  # noqa: E402
 from runin.resolve import resolve  # noqa: E402
 
 RESULTS = config["results"]
@@ -190,6 +191,15 @@ def solve_dirs(name):
     if len(controls(name)) > 1:
         dirs.append(f"{RESULTS}/{name}/work/secondary")
     return dirs
+
+
+def rough_epic_of(name):
+    """The Tamaas EPIC cross-check a scenario's collect reads, its tables and timing: a rough
+    static contact's (Appendix B; rule rough_epic), none for the others."""
+    if not rough_indentation(RESOLVED[name][0]):
+        return []
+    return [f"{RESULTS}/{name}/epic.csv", f"{RESULTS}/{name}/epic_topography.csv",
+            f"{RESULTS}/{name}/work/timing_epic.json"]
 
 
 def study_levels(name):

@@ -90,12 +90,31 @@ rule mesh_study:
         "../scripts/runin/models/static_contact/jobs/mesh_study.py"
 
 
+rule rough_epic:
+    wildcard_constraints:
+        name=names_of("static_contact"),
+    input:
+        resolved=f"{RESULTS}/{{name}}/resolved.yaml",
+        code=code("scripts/runin/models/static_contact/jobs/rough_epic.py"),
+    output:
+        table=f"{RESULTS}/{{name}}/epic.csv",
+        residual=f"{RESULTS}/{{name}}/epic_topography.csv",
+        timing=f"{RESULTS}/{{name}}/work/timing_epic.json",
+    threads: 1
+    resources:
+        mem_mb=4000,
+        runtime=60,
+    script:
+        "../scripts/runin/models/static_contact/jobs/rough_epic.py"
+
+
 rule collect:
     wildcard_constraints:
         name=names_of("static_contact"),
     input:
         resolved=f"{RESULTS}/{{name}}/resolved.yaml",
         runs=lambda wc: solve_dirs(wc.name),
+        epic=lambda wc: rough_epic_of(wc.name),
         code=code("scripts/runin/models/static_contact/jobs/collect.py"),
     output:
         history=f"{RESULTS}/{{name}}/history.csv",

@@ -322,6 +322,23 @@ rule rolling_passes:
         "../scripts/studies/rolling_passes.py"
 
 
+rule rough_cross_check:
+    """`snakemake --cores 2 rough_cross_check` with the --config of a finished run: each rough
+    static contact (Appendix B) beside its Tamaas EPIC cross-check."""
+    input:
+        summaries=expand(f"{RESULTS}/{{name}}/summary.json",
+                         name=[n for n in RUN if family(n) == "static_contact" and rough_indentation(case(n))]),
+        code=code("scripts/studies/rough_cross_check.py"),
+    output:
+        table=f"{RESULTS}/rough_cross_check.csv",
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    script:
+        "../scripts/studies/rough_cross_check.py"
+
+
 rule halving:
     """`snakemake --cores 2 --config halving=true` (any run set): halving.csv, each run
     scenario with a `headline:` metric beside its variants with the element size and the

@@ -59,8 +59,22 @@ def test_the_rough_indentation_runs_end_to_end(rough_indentation_results):
     assert m["real_mean_pressure_MPa"] == pytest.approx(1.0 / m["real_contact_area_mm2"], rel=1e-9)
     assert m["max_sinking_um"] > 0.05 and m["max_equivalent_plastic_strain"] > 0
     rows = validation.static_rows(CASE, m)
-    assert rows and all(row["pass"] for row in rows)
+    assert len(rows) == 2 and all(row["pass"] for row in rows)
     table = pd.read_csv(rough_indentation_results.path(SMALL, "topography.csv"))
     assert (table["p_MPa"] > 0).sum() * 0.025**2 == pytest.approx(m["real_contact_area_mm2"], rel=1e-9)
     for plot in ("contact_map", "residual_topography", "contact_area"):
         assert rough_indentation_results.path(SMALL, f"{plot}.png").stat().st_size > 10_000
+
+
+def test_tamaas_epic_finds_the_fe_contact_and_sinking_on_the_same_surface(rough_indentation_results):
+    """The peer cross-check (rule rough_epic, runin.epic) on the quick run's heights and grid:
+    it meets each load step's force, its real contact area is within the table row's 8 % of
+    the FE's (asserted above), it leaves a permanent sinking, and its time is the scenario's
+    cross-check time."""
+    m = rough_indentation_results.metrics(SMALL)
+    steps = pd.read_csv(rough_indentation_results.path(SMALL, "epic.csv"))
+    assert steps["converged"].all() and len(steps) == 5
+    assert np.allclose(steps["normal_force_N"].iloc[:4], [0.25, 0.5, 0.75, 1.0], rtol=1e-6)
+    assert m["epic_real_contact_area_mm2"] > 0 and m["epic_max_sinking_um"] > 0.05
+    assert rough_indentation_results.summary(SMALL)["runtime_s"]["cross_check"] > 0
+

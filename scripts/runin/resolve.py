@@ -132,6 +132,11 @@ def write_resolved(name: str, case: dict, derived: dict, profile: str, path: Pat
     (path.parent / "work" / "timing_resolve.json").write_text(json.dumps({"job_s": time.perf_counter() - start}))
 
 
+def load_profile(path: Path) -> str:
+    """The profile (full or quick) a results/<name>/resolved.yaml was resolved at."""
+    return yaml.load(Path(path).read_text(), Loader=_LOADER)["profile"]
+
+
 def load_resolved(path: Path) -> tuple[str, dict, dict]:
     """(name, case, derived) of a results/<name>/resolved.yaml, in solver units, as resolved:
     nothing is validated, converted or derived again (the profile tables as numpy arrays)."""

@@ -3,7 +3,8 @@ import json
 import shutil
 from pathlib import Path
 
-from runin import histories, provenance, summary
+import pandas as pd
+from runin import epic, histories, provenance, summary
 from runin.histories import residual_rows
 from runin.models.static_contact import rough, rough_indentation
 from runin.models.static_contact.metrics import static_metrics
@@ -35,8 +36,12 @@ if rough_indentation(case):  # Appendix B: the real contact area per step, the c
     zone = rough.maps(runs[0], history, w)
 history.to_csv(out.history, index=False)
 metrics = static_metrics(case, derived, history)
+timings = [Path(snakemake.input.resolved).parent / "work" / "timing_resolve.json"] + [run / "timing.json" for run in runs]
 if rough_indentation(case):
     metrics.update(rough.rough_metrics(case, derived, history, zone))
+    epic_steps, epic_residual, epic_timing = snakemake.input.epic  # the peer's (rule rough_epic)
+    metrics.update(epic.cross_check_metrics(pd.read_csv(epic_steps), pd.read_csv(epic_residual)))
+    timings.append(Path(epic_timing))
 metrics["control"] = controls[0]
 for run, control in zip(runs[1:], controls[1:]):
     other = histories.step_history(run, case["dimension"])
@@ -49,7 +54,6 @@ metrics["running_in"] = verdicts
 metrics["running_in_criterion"] = "residual_depth_change"
 metrics["running_in_end"] = verdicts["residual_depth_change"]
 metrics["running_in_unit"] = "cycles"
-timings = [Path(snakemake.input.resolved).parent / "work" / "timing_resolve.json"] + [run / "timing.json" for run in runs]
 document = {"scenario": name, "model": case["model"], "metrics": metrics,
             "reference": case.get("reference", {}),
             "runtime_s": summary.runtime(timings, provenance.process_age())}
