@@ -110,7 +110,7 @@ STATIC_CHECKS["ch5_fe_table51"] = [
 TAMAAS_EPIC = ("Tamaas EPIC, elastic-plastic volume integrals (Frerot et al. 2019), on the same heights, "
                "grid, material and load steps (runin.epic)")
 STATIC_CHECKS["appB_rough_indentation"] = [
-    # the largest permanent sinking is compared in benchmarks/rough_indentation_epic.csv, not
+    # the largest permanent sinking is compared in benchmarks/rough_cross_check.csv, not
     # here: the two solvers differ by more than the area's tolerance (docs/method.md)
     Check("real contact area at 1 N against Tamaas EPIC (mm^2)", "real_contact_area_mm2",
           "epic_real_contact_area_mm2", TAMAAS_EPIC, 0.08),
