@@ -112,13 +112,14 @@ BENCHMARKS = {
                                        "depth of the largest |2 eps_xy^p| and its value (the figure draws them)",
                                        STUDIES.format("rolling_shakedown")),
     "rough_cross_check.csv": ("Validation studies", "Rough indentation (Appendix B) against Tamaas EPIC",
-                              "`appB_rough_indentation` at the full profile beside Tamaas' elastic-plastic "
+                              "`appB_rough_indentation` at the full and the quick profile beside Tamaas' elastic-plastic "
                               "volume-integral solver on the same heights, grid, material and load steps "
                               "(`runin.epic`): the real contact area at 1 N and the largest permanent sinking of "
                               "both, their relative difference (EPIC / FE - 1), and both solvers' wall times "
                               "(docs/method.md: A rough static contact)",
                               "`snakemake --cores 2 --config \"run=[appB_rough_indentation]\" rough_cross_check` "
-                              "(`results/rough_cross_check.csv`)"),
+                              "(`results/rough_cross_check.csv`), once with `profile=full` and once with "
+                              "`profile=quick`, the rows in that order"),
 }
 FIGURES = {
     "ch3_hertz_line_mesh_study.png": "mesh study of `ch3_hertz_line`",
