@@ -154,13 +154,11 @@ MSH_SCALE_2D = 1000.0
 
 def _generate(dim: int, element_type: int, path: Path) -> MeshStats:
     """Mesh the gmsh model in `dim`, write it to `path` (MSH 2.2; 2D in micrometres,
-    MSH_SCALE_2D) and return its statistics. 3D: gmsh's HXT on one thread (repeatable to the
-    bit), which meshes a rough pin's block in a fifth of Delaunay's time at a better worst
-    element (minimum SICN 0.33 against 0.16)."""
+    MSH_SCALE_2D) and return its statistics."""
     import gmsh
 
     for name, value in (("Mesh.MeshSizeExtendFromBoundary", 0), ("Mesh.MeshSizeFromPoints", 0),
-                        ("Mesh.MeshSizeFromCurvature", 0), ("Mesh.Algorithm", 6), ("Mesh.Algorithm3D", 10),
+                        ("Mesh.MeshSizeFromCurvature", 0), ("Mesh.Algorithm", 6), ("Mesh.Algorithm3D", 1),
                         ("Mesh.MshFileVersion", 2.2), ("General.NumThreads", 1),
                         ("Mesh.ScalingFactor", MSH_SCALE_2D if dim == 2 else 1.0)):
         gmsh.option.setNumber(name, value)
