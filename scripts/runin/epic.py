@@ -47,11 +47,11 @@ def layer_depth(case: dict) -> float:
     return 2.0 * case["mesh"]["zone_depth"]
 
 
-def periodic_heights(z: np.ndarray, x0: float, y0: float, s: float, h: float) -> tuple[np.ndarray, float]:
+def periodic_heights(z: np.ndarray, x0: float, y0: float, s: float, h: float) -> np.ndarray:
     """The FE's rough zone (runin.roughness.strip_heights: heights z [mm] at spacing s with a
     one-sample ring of plain around them, the zone centred on x = y = 0) at the FE's node
     spacing h, embedded at the centre node n // 2 of a periodic n x n cell (n a power of two,
-    at least 1.3 times the zone's nodes) whose rest is the plain. Returns (heights, h)."""
+    at least 1.3 times the zone's nodes) whose rest is the plain."""
     step = int(round(h / s))
     if abs(step * s - h) > 1e-9 * h:
         raise ValueError(f"the node spacing {h} mm is no multiple of the sample spacing {s} mm")
@@ -63,7 +63,7 @@ def periodic_heights(z: np.ndarray, x0: float, y0: float, s: float, h: float) ->
     heights = np.full((n, n), float(z[0, 0]))
     start = n // 2 - count // 2
     heights[start:start + count, start:start + count] = inner
-    return heights, h
+    return heights
 
 
 @contextmanager
@@ -93,6 +93,7 @@ def _solvers(surface: np.ndarray, L: float, E: float, nu: float, yield_stress: f
     import tamaas as tm
     from tamaas.nonlinear_solvers import DFSANECXXSolver
 
+    tm.set_log_level(tm.LogLevel.info)  # the plastic solver reports its failures at this level
     n = surface.shape[0]
     model = tm.ModelFactory.createModel(tm.model_type.volume_2d, [depth, L, L], [layers, n, n])
     model.E, model.nu = E, nu
@@ -110,9 +111,6 @@ def _solvers(surface: np.ndarray, L: float, E: float, nu: float, yield_stress: f
 
 def _step(solvers: dict, force: float, L: float, h: float) -> dict:
     """One EPIC load step to the total force [N]; its contact and convergence."""
-    import tamaas as tm
-
-    tm.set_log_level(tm.LogLevel.info)  # the plastic solver reports its failures at this level
     with _quiet() as log:
         error = solvers["epic"].solve(force / L**2)
     p = np.array(solvers["model"].traction)[..., 2]

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from runin.resolve import load_profile, load_resolved
+from runin.resolve import load_profile
 
 
 def row(summary_path: Path) -> dict:
@@ -17,13 +17,12 @@ def row(summary_path: Path) -> dict:
     folder = summary_path.parent
     summary = json.loads(summary_path.read_text())
     metrics, runtime = summary["metrics"], summary["runtime_s"]
-    _, case, _ = load_resolved(folder / "resolved.yaml")
     epic = json.loads((folder / "work" / "timing_epic.json").read_text())
     fe_area, epic_area = metrics["real_contact_area_mm2"], metrics["epic_real_contact_area_mm2"]
     fe_sinking, epic_sinking = metrics["max_sinking_um"], metrics["epic_max_sinking_um"]
     return {"scenario": summary["scenario"],
             "profile": load_profile(folder / "resolved.yaml"),
-            "node_spacing_um": 1e3 * case["mesh"]["contact_size"], "cells": epic["cells"], "layers": epic["layers"],
+            "node_spacing_um": 1e3 * epic["spacing_mm"], "cells": epic["cells"], "layers": epic["layers"],
             "fe_real_contact_area_mm2": fe_area, "epic_real_contact_area_mm2": epic_area,
             "area_difference": epic_area / fe_area - 1.0,
             "fe_max_sinking_um": fe_sinking, "epic_max_sinking_um": epic_sinking,
