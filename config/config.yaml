@@ -14,6 +14,7 @@ run_sets:
     - val_pin_on_flat
     - val_kogut_etsion
     - val_jackson_green
+    - val_finite_strain
     - ch4_giwm_hegadekatte
     - ch4_giwm_aisi52100
     - ch4_pin_hegadekatte
@@ -44,6 +45,7 @@ run_sets:
     - val_pin_on_flat
     - val_kogut_etsion
     - val_jackson_green
+    - val_finite_strain
     - ch4_giwm_hegadekatte
     - ch4_giwm_aisi52100
     - ch4_pin_hegadekatte

@@ -139,6 +139,8 @@ properties:
       # GIWM rolling-sliding: the time step of one "rotation" of eq. 5.2 read literally.
       rotation_time: {$ref: "#/$defs/quantity"}
   friction: {type: number, minimum: 0}
+  # small strain (the default) or finite strain (updated Lagrangian; static_contact in 2D)
+  kinematics: {enum: [small_strain, finite_strain]}
   # lubricated model: one rough surface (Zhao-Maietta-Chang laws) or two (Greenwood-Tripp)
   asperity_model: {enum: [greenwood_williamson, greenwood_tripp]}
   wear:

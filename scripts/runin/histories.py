@@ -127,10 +127,13 @@ def hertz_fit(surface: pd.DataFrame) -> tuple[float, float]:
     return float(np.sqrt(c0)), float(np.sqrt(-c0 / c1))
 
 
-def step_history(run_dir: Path, dimension: str, surfaces: dict[int, pd.DataFrame] | None = None) -> pd.DataFrame:
+def step_history(run_dir: Path, dimension: str, surfaces: dict[int, pd.DataFrame] | None = None,
+                 current: bool = False) -> pd.DataFrame:
     """One row per load step (CONTRACT history.csv), the first row the unloaded initial state.
 
-    `surfaces` (from read_surfaces) saves reading the surface files again."""
+    `surfaces` (from read_surfaces) saves reading the surface files again. `current`
+    (finite strain): the contact's size on the current configuration, at x + u_x of the
+    surface nodes; else on the undeformed one, as small strain has it."""
     steps = pd.read_csv(run_dir / "steps.tsv", sep="\t")
     surfaces = surfaces if surfaces is not None else read_surfaces(run_dir)
     line, solid = dimension == "plane_strain", dimension == "3d"
@@ -140,7 +143,8 @@ def step_history(run_dir: Path, dimension: str, surfaces: dict[int, pd.DataFrame
              "residual_depth_um": 0.0, "loaded": False}]
     for _, s in steps.iterrows():
         surface = surfaces[int(s["step"])]
-        x, p, act = surface["x_mm"].to_numpy(), surface["p_MPa"].to_numpy(), surface["active"].to_numpy()
+        x = (surface["x_mm"] + surface["ux_mm"] if current else surface["x_mm"]).to_numpy()
+        p, act = surface["p_MPa"].to_numpy(), surface["active"].to_numpy()
         edge = contact_edge(x, p, act)
         lifted = int(s["control"]) == Control.LIFT_OFF
         force = float(s["force"])

@@ -56,12 +56,24 @@ def resolve(name: str, raw: dict, profile: str = "full") -> tuple[dict, dict]:
         raise ScenarioError(name, "sweep", case["sweep"], "a sweep runs through its members, not itself")
     for key in ("roughness", "counter_roughness"):
         check_roughness(name, case, key)
+    check_kinematics(name, case)
     derived = models.package(models.family(case)).defaults(name, case, profile)
     for key in PROFILE_KEYS:
         if key in case["geometry"]:
             derived[key] = read_profile(name, f"geometry.{key}", case["geometry"][key])
     check_geometry(name, case, derived)
     return case, derived
+
+
+def check_kinematics(name: str, case: dict) -> None:
+    """`kinematics` (default small_strain): finite_strain where the scenario's model package
+    lists it (KINEMATICS, by dimension)."""
+    kinematics = case.setdefault("kinematics", "small_strain")
+    family = models.family(case)
+    allowed = getattr(models.package(family), "KINEMATICS", {}).get(case.get("dimension"), ("small_strain",))
+    if kinematics not in allowed:
+        raise ScenarioError(name, "kinematics", kinematics, f"not implemented in this version for {family} in "
+                            f"{case.get('dimension')}: expected one of {list(allowed)}")
 
 
 def _with_unit(value: float, kind: str) -> str:

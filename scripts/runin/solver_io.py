@@ -118,6 +118,12 @@ class ContactOptions:
     wearRate: float = 0.0
     roller: Support = Support.CLAMPED
     mu: float = 0.0  #: Coulomb friction of a counterface fully sliding along +x: traction mu p
+    #: finite strain: the updated Lagrangian steps of freefem/include/finite_strain.idp
+    finiteStrain: bool = False
+    #: their configuration iterations: until the mesh moves by under configTol times the
+    #: largest displacement, at most configMaxit
+    configTol: float = 1e-9
+    configMaxit: int = 20
     #: the sparse direct solver: mumps, or umfpack (repeats to the last bit); left at mumps,
     #: the runner puts in the process's (runin.freefem.direct_solver)
     directSolver: str = "mumps"

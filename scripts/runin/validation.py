@@ -183,7 +183,8 @@ JACKSON_GREEN = Fit("jackson_green_force_ratio", "Jackson & Green, J. Tribol. 12
 #: Kogut & Etsion's fit is met closer than on the pin of val_kogut_etsion: 2 %, twice the
 #: largest error there (1.0 %, omega* = 10).
 SWEEP_FITS = {"val_kogut_etsion": [KOGUT_ETSION],
-              "val_jackson_green": [JACKSON_GREEN, replace(KOGUT_ETSION, tolerance=0.02)]}
+              "val_jackson_green": [JACKSON_GREEN, replace(KOGUT_ETSION, tolerance=0.02)],
+              "val_finite_strain": [JACKSON_GREEN]}
 
 
 def sweep_rows(name: str, table: pd.DataFrame) -> list[dict]:

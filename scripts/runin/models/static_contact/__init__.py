@@ -3,6 +3,9 @@ body (plane strain, axisymmetric or 3D), one FreeFEM run per load program."""
 from .defaults import defaults, rough_indentation  # noqa: F401  (defaults: the face the registry calls)
 
 PLOTS = {"static_contact": ["pressure", "history", "profiles", "stress_depth"]}
+#: The kinematics by dimension (runin.resolve.check_kinematics): finite strain is the updated
+#: Lagrangian of freefem/include/finite_strain.idp, in 2D.
+KINEMATICS = {"plane_strain": ("small_strain", "finite_strain"), "axisymmetric": ("small_strain", "finite_strain")}
 #: A rough body's plots besides (rule rough_maps; Appendix B).
 ROUGH_PLOTS = ["contact_map", "residual_topography", "contact_area"]
 

@@ -79,6 +79,7 @@ def solver_options(case: dict, derived: dict, workdir: Path) -> ContactOptions:
         mu=sliding_friction(case), E=derived["body_modulus"], nu=case["material"]["nu"],
         cf=Counterface.FLAT if pin else Counterface.CIRCLE, cfR=geometry["radius"],
         body=Body.SPHERICAL_CAP if pin else Body.FLAT, bodyR=geometry["radius"],
+        finiteStrain=case["kinematics"] == "finite_strain",
         tol=case["solver"]["tolerance"], maxit=case["solver"]["max_iterations"],
         depthMax=case["output"]["depth_line"], vtk=bool(case["output"]["vtk"]))
     if "counterface_profile" in derived:

@@ -16,7 +16,7 @@ out = snakemake.output
 x_max = 3.0 * case["mesh"]["zone_half_width"]
 
 surfaces = histories.read_surfaces(runs[0])
-history = histories.step_history(runs[0], case["dimension"], surfaces)
+history = histories.step_history(runs[0], case["dimension"], surfaces, current=case["kinematics"] == "finite_strain")
 profiles, pressure = histories.surface_tables(surfaces, history, x_max)
 depth = histories.depth_lines(runs[0], history)
 profiles.to_csv(out.profiles, index=False)
@@ -44,7 +44,7 @@ if rough_indentation(case):
     timings.append(Path(epic_timing))
 metrics["control"] = controls[0]
 for run, control in zip(runs[1:], controls[1:]):
-    other = histories.step_history(run, case["dimension"])
+    other = histories.step_history(run, case["dimension"], current=case["kinematics"] == "finite_strain")
     r_other = float(residual_rows(other)["residual_depth_um"].iloc[-1])
     metrics[f"residual_depth_um_{control}_control"] = r_other
     metrics["control_residual_depth_difference"] = abs(r_other - metrics["residual_depth_um"]) / metrics["residual_depth_um"]

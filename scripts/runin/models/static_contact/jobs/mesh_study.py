@@ -15,7 +15,7 @@ rows = []
 for level in snakemake.input.levels:
     level = Path(level)
     timing = json.loads((level / "timing.json").read_text())
-    history = histories.step_history(level, case["dimension"])
+    history = histories.step_history(level, case["dimension"], current=case["kinematics"] == "finite_strain")
     peak = histories.peak_rows(history).iloc[-1]
     rows.append({"label": timing["label"], "contact_size_mm": timing["contact_size_mm"],
                  "size_over_b": timing["contact_size_mm"] / hertz_b, "dofs": histories.read_info(level)["ndof"],
