@@ -17,6 +17,7 @@ import pandas as pd
 from . import analytic
 from .models.giwm import model as giwm
 from .resolve import resolve
+from .solver_checks import cattaneo, finite_strain, plasticity
 from .validation import HERTZ, bound, comparison
 
 JOHNSON = "Johnson, Contact Mechanics (1985), section 9.4: frictionless line rolling"
@@ -197,101 +198,6 @@ def solved_history(name: str, raw: dict, workdir: Path, profile: str = "quick"):
     return case, derived, histories.step_history(workdir, case["dimension"])
 
 
-COMPRESSION_E, COMPRESSION_NU, COMPRESSION_Y = 200e3, 0.3, 500.0  # MPa
-
-
-def compression(workdir: Path, table, strains, tail: float = 0.0, axisymmetric: bool = False,
-                finite: bool = False) -> pd.DataFrame:
-    """steps.tsv of a block 1 mm high on a frictionless support, pressed by a rigid flat
-    platen to the given strains (approach over the height): plane strain, 2 mm wide
-    (mirrored at x = 0), or `axisymmetric`, a cylinder of radius 1 mm; E 200 GPa, nu 0.3,
-    yield curve `table` [plastic strain, MPa] with slope `tail` beyond it; small strain, or
-    `finite` strain. Column radius_mm: the platen's contact edge on the current configuration
-    (x + u_x of the outermost surface node)."""
-    from . import freefem
-    from .meshing import BodyMeshSpec, build_body_mesh
-    from .solver_io import (
-        Axi,
-        ContactOptions,
-        Control,
-        Counterface,
-        Mirror,
-        Step,
-        Support,
-        write_hardening,
-        write_program,
-    )
-
-    workdir.mkdir(parents=True, exist_ok=True)
-    spec = BodyMeshSpec(x_min=0.0, x_max=1.0, depth=1.0, zone=(0.0, 1.0), h_contact=0.25, h_far=0.25,
-                        zone_depth=1.0, axis=True)
-    build_body_mesh(workdir / "mesh.msh", spec)
-    write_program([Step(Control.DISPLACEMENT, float(e), 0.0, False, 1) for e in strains], workdir / "program.txt")
-    write_hardening(table, tail, workdir / "hardening.txt")
-    kinematics = ({"axi": Axi.AXISYMMETRIC, "mirror": Mirror.NONE} if axisymmetric
-                  else {"axi": Axi.PLANE_STRAIN, "mirror": Mirror.HALF})
-    freefem.run("contact2d.edp", ContactOptions(mesh=workdir / "mesh.msh", program=workdir / "program.txt",
-                                                out=workdir, hardening=workdir / "hardening.txt", E=COMPRESSION_E,
-                                                nu=COMPRESSION_NU, roller=Support.ROLLER, cf=Counterface.FLAT,
-                                                vtk=False, finiteStrain=finite, **kinematics),
-                workdir / "freefem.log")
-    steps = pd.read_csv(workdir / "steps.tsv", sep="\t")
-    surfaces = [pd.read_csv(workdir / f"surface_{int(k):04d}.txt", sep=r"\s+") for k in steps["step"]]
-    return steps.assign(radius_mm=[float((s["x_mm"] + s["ux_mm"]).max()) for s in surfaces])
-
-
-def plasticity(workdir: Path) -> list[dict]:
-    """The J2 return map on homogeneous plane-strain compression: the elastic start, the
-    perfectly plastic limit 2 Y / sqrt 3 over the 2 mm width, and a tabulated yield curve
-    that equals linear hardening."""
-    E, nu, Y = COMPRESSION_E, COMPRESSION_NU, COMPRESSION_Y
-    perfect = compression(workdir / "perfect", [[0.0, Y]], [0.001, 0.002, 0.005, 0.02, 0.05, 0.1])
-    H, strains = 2000.0, [0.004, 0.008, 0.016]
-    linear = compression(workdir / "linear", [[0.0, Y]], strains, tail=H)
-    table = compression(workdir / "table", [[0.0, Y], [0.5, Y + 0.5 * H], [0.9, Y + 0.9 * H]], strains)
-    hardened = (linear["max_von_mises_MPa"] / (Y + H * linear["max_eq_plastic_strain"])).max()
-    name = "J2 plasticity"
-    return [comparison(name, "elastic force at 0.1 % strain (N/mm)", perfect["force"].iloc[0],
-                       E / (1 - nu**2) * 0.001 * 2.0, "plane-strain modulus E / (1 - nu^2)", 1e-9),
-            comparison(name, "perfectly plastic force at 10 % strain (N/mm)", perfect["force"].iloc[-1],
-                       2.0 * 2.0 * Y / math.sqrt(3.0), "plane-strain yield limit 2 Y / sqrt 3", 1e-6),
-            comparison(name, "force, tabulated vs linear hardening (N/mm)", table["force"].iloc[-1],
-                       linear["force"].iloc[-1], "the same yield curve as a slope", 1e-10, kind="consistency"),
-            bound(name, "max. von Mises / Y, perfectly plastic", perfect["max_von_mises_MPa"].max() / Y,
-                  1 + 1e-9, "<=", "the yield surface bounds the stress", kind="consistency"),
-            bound(name, "max. von Mises / hardened yield stress", hardened, 1 + 1e-9, "<=",
-                  "the hardened yield surface bounds the stress", kind="consistency"),
-            bound(name, "Newton iterations per load step", perfect["iterations"].max(), 8, "<=",
-                  "quadratic convergence of the consistent tangent", kind="consistency")]
-
-
-def finite_strain(workdir: Path) -> list[dict]:
-    """The updated Lagrangian (freefem/include/finite_strain.idp) on the uniaxial compression
-    of a cylinder (radius and height 1 mm, frictionless platens) to half its height, where
-    the stress is uniform and uniaxial, sigma = F / (pi r^2) with r its current radius:
-    perfectly plastic, sigma = sigma_Y at every step; with linear hardening H, against the
-    closed form in the logarithmic strain eps = ln(h0 / h), sigma = (sigma_Y + H eps) / (1 + H/E).
-    The sum of the steps' strain increments exceeds eps by about the half sum of their squares
-    (first order in the step), so the hardened stress is extrapolated from 40 and 80 steps
-    (Richardson: 2 s(80) - s(40)), and the halving of the error is a row of its own."""
-    E, Y, H = COMPRESSION_E, COMPRESSION_Y, 2000.0
-    def stress(run: pd.DataFrame) -> float:
-        return float(run["force"].iloc[-1] / (math.pi * run["radius_mm"].iloc[-1] ** 2))
-    perfect = compression(workdir / "perfect", [[0.0, Y]], np.linspace(0.0125, 0.5, 40), axisymmetric=True,
-                          finite=True)
-    hardened = {n: stress(compression(workdir / f"hardened_{n}", [[0.0, Y]], np.linspace(0.5 / n, 0.5, n), tail=H,
-                                      axisymmetric=True, finite=True)) for n in (40, 80)}
-    closed = (Y + H * math.log(2.0)) / (1.0 + H / E)
-    name = "finite strain"
-    return [comparison(name, "perfectly plastic F / (pi r^2) at half height (MPa)", stress(perfect), Y,
-                       "uniaxial yield on the current area", 1e-6),
-            comparison(name, "hardened stress at half height, extrapolated (MPa)",
-                       2.0 * hardened[80] - hardened[40], closed,
-                       "closed form in the logarithmic strain, (Y + H ln 2) / (1 + H/E)", 1e-4),
-            comparison(name, "error at 80 steps / error at 40 steps", (hardened[80] - closed) / (hardened[40] - closed),
-                       0.5, "first order in the step (finite_strain.idp)", 0.005, kind="consistency")]
-
-
 def johnson_case(p0_to_k: float) -> dict:
     """A rigid cylinder (R 4.76 mm) rolling three passes over 0.6 mm of an elastic-perfectly
     plastic aluminium block at the Hertz pressure p0 = p0_to_k k (k = sigma_Y / sqrt 3);
@@ -415,7 +321,7 @@ def solid_vs_axisymmetric(workdir: Path) -> list[dict]:
 #: Every check, by name; each takes its work folder.
 CHECKS = {"hertz_formulas": hertz_formulas, "elliptic_hertz": elliptic_hertz, "giwm_models": giwm_models,
           "lubrication_model": lubrication_model, "roughness_parameters": roughness_parameters,
-          "plasticity": plasticity, "finite_strain": finite_strain, "green_first_yield": green_first_yield, "johnson_rolling": johnson_rolling,
+          "plasticity": plasticity, "finite_strain": finite_strain, "cattaneo": cattaneo, "green_first_yield": green_first_yield, "johnson_rolling": johnson_rolling,
           "tabulated_counterface": tabulated_counterface, "solid_vs_axisymmetric": solid_vs_axisymmetric}
 
 

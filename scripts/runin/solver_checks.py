@@ -1,0 +1,166 @@
+"""Checks of the FE contact solver on configurations with closed forms of their own (rule
+model_checks, with those of runin.checks): homogeneous compression of a block or cylinder
+(the J2 return map, finite strain) and Cattaneo's partial slip (Coulomb friction with stick
+and slip). Each returns rows of the validation table (runin.validation)."""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .validation import bound, comparison
+
+COMPRESSION_E, COMPRESSION_NU, COMPRESSION_Y = 200e3, 0.3, 500.0  # MPa
+
+
+def compression(workdir: Path, table, strains, tail: float = 0.0, axisymmetric: bool = False,
+                finite: bool = False) -> pd.DataFrame:
+    """steps.tsv of a block 1 mm high on a frictionless support, pressed by a rigid flat
+    platen to the given strains (approach over the height): plane strain, 2 mm wide
+    (mirrored at x = 0), or `axisymmetric`, a cylinder of radius 1 mm; E 200 GPa, nu 0.3,
+    yield curve `table` [plastic strain, MPa] with slope `tail` beyond it; small strain, or
+    `finite` strain. Column radius_mm: the platen's contact edge on the current configuration
+    (x + u_x of the outermost surface node)."""
+    from . import freefem
+    from .meshing import BodyMeshSpec, build_body_mesh
+    from .solver_io import (
+        Axi,
+        ContactOptions,
+        Control,
+        Counterface,
+        Mirror,
+        Step,
+        Support,
+        write_hardening,
+        write_program,
+    )
+
+    workdir.mkdir(parents=True, exist_ok=True)
+    spec = BodyMeshSpec(x_min=0.0, x_max=1.0, depth=1.0, zone=(0.0, 1.0), h_contact=0.25, h_far=0.25,
+                        zone_depth=1.0, axis=True)
+    build_body_mesh(workdir / "mesh.msh", spec)
+    write_program([Step(Control.DISPLACEMENT, float(e), 0.0, False, 1) for e in strains], workdir / "program.txt")
+    write_hardening(table, tail, workdir / "hardening.txt")
+    kinematics = ({"axi": Axi.AXISYMMETRIC, "mirror": Mirror.NONE} if axisymmetric
+                  else {"axi": Axi.PLANE_STRAIN, "mirror": Mirror.HALF})
+    freefem.run("contact2d.edp", ContactOptions(mesh=workdir / "mesh.msh", program=workdir / "program.txt",
+                                                out=workdir, hardening=workdir / "hardening.txt", E=COMPRESSION_E,
+                                                nu=COMPRESSION_NU, roller=Support.ROLLER, cf=Counterface.FLAT,
+                                                vtk=False, finiteStrain=finite, **kinematics),
+                workdir / "freefem.log")
+    steps = pd.read_csv(workdir / "steps.tsv", sep="\t")
+    surfaces = [pd.read_csv(workdir / f"surface_{int(k):04d}.txt", sep=r"\s+") for k in steps["step"]]
+    return steps.assign(radius_mm=[float((s["x_mm"] + s["ux_mm"]).max()) for s in surfaces])
+
+
+def plasticity(workdir: Path) -> list[dict]:
+    """The J2 return map on homogeneous plane-strain compression: the elastic start, the
+    perfectly plastic limit 2 Y / sqrt 3 over the 2 mm width, and a tabulated yield curve
+    that equals linear hardening."""
+    E, nu, Y = COMPRESSION_E, COMPRESSION_NU, COMPRESSION_Y
+    perfect = compression(workdir / "perfect", [[0.0, Y]], [0.001, 0.002, 0.005, 0.02, 0.05, 0.1])
+    H, strains = 2000.0, [0.004, 0.008, 0.016]
+    linear = compression(workdir / "linear", [[0.0, Y]], strains, tail=H)
+    table = compression(workdir / "table", [[0.0, Y], [0.5, Y + 0.5 * H], [0.9, Y + 0.9 * H]], strains)
+    hardened = (linear["max_von_mises_MPa"] / (Y + H * linear["max_eq_plastic_strain"])).max()
+    name = "J2 plasticity"
+    return [comparison(name, "elastic force at 0.1 % strain (N/mm)", perfect["force"].iloc[0],
+                       E / (1 - nu**2) * 0.001 * 2.0, "plane-strain modulus E / (1 - nu^2)", 1e-9),
+            comparison(name, "perfectly plastic force at 10 % strain (N/mm)", perfect["force"].iloc[-1],
+                       2.0 * 2.0 * Y / math.sqrt(3.0), "plane-strain yield limit 2 Y / sqrt 3", 1e-6),
+            comparison(name, "force, tabulated vs linear hardening (N/mm)", table["force"].iloc[-1],
+                       linear["force"].iloc[-1], "the same yield curve as a slope", 1e-10, kind="consistency"),
+            bound(name, "max. von Mises / Y, perfectly plastic", perfect["max_von_mises_MPa"].max() / Y,
+                  1 + 1e-9, "<=", "the yield surface bounds the stress", kind="consistency"),
+            bound(name, "max. von Mises / hardened yield stress", hardened, 1 + 1e-9, "<=",
+                  "the hardened yield surface bounds the stress", kind="consistency"),
+            bound(name, "Newton iterations per load step", perfect["iterations"].max(), 8, "<=",
+                  "quadratic convergence of the consistent tangent", kind="consistency")]
+
+
+def finite_strain(workdir: Path) -> list[dict]:
+    """The updated Lagrangian (freefem/include/finite_strain.idp) on the uniaxial compression
+    of a cylinder (radius and height 1 mm, frictionless platens) to half its height, where
+    the stress is uniform and uniaxial, sigma = F / (pi r^2) with r its current radius:
+    perfectly plastic, sigma = sigma_Y at every step; with linear hardening H, against the
+    closed form in the logarithmic strain eps = ln(h0 / h), sigma = (sigma_Y + H eps) / (1 + H/E).
+    The sum of the steps' strain increments exceeds eps by about the half sum of their squares
+    (first order in the step), so the hardened stress is extrapolated from 40 and 80 steps
+    (Richardson: 2 s(80) - s(40)), and the halving of the error is a row of its own."""
+    E, Y, H = COMPRESSION_E, COMPRESSION_Y, 2000.0
+    def stress(run: pd.DataFrame) -> float:
+        return float(run["force"].iloc[-1] / (math.pi * run["radius_mm"].iloc[-1] ** 2))
+    perfect = compression(workdir / "perfect", [[0.0, Y]], np.linspace(0.0125, 0.5, 40), axisymmetric=True,
+                          finite=True)
+    hardened = {n: stress(compression(workdir / f"hardened_{n}", [[0.0, Y]], np.linspace(0.5 / n, 0.5, n), tail=H,
+                                      axisymmetric=True, finite=True)) for n in (40, 80)}
+    closed = (Y + H * math.log(2.0)) / (1.0 + H / E)
+    name = "finite strain"
+    return [comparison(name, "perfectly plastic F / (pi r^2) at half height (MPa)", stress(perfect), Y,
+                       "uniaxial yield on the current area", 1e-6),
+            comparison(name, "hardened stress at half height, extrapolated (MPa)",
+                       2.0 * hardened[80] - hardened[40], closed,
+                       "closed form in the logarithmic strain, (Y + H ln 2) / (1 + H/E)", 1e-4),
+            comparison(name, "error at 80 steps / error at 40 steps", (hardened[80] - closed) / (hardened[40] - closed),
+                       0.5, "first order in the step (finite_strain.idp)", 0.005, kind="consistency")]
+
+
+#: Cattaneo's case: a rigid cylinder (R 5 mm) pressed by P = 100 N/mm onto an elastic
+#: plane-strain block of nearly incompressible material (nu 0.4995: Dundurs' beta 0.001, so
+#: the normal and tangential problems decouple as for two identical bodies), mu 0.3, then
+#: moved sideways (mm, after the normal load) so that Q / (mu P) passes about 0.3 and 0.7
+#: (the rows), and last far enough for full sliding.
+CATTANEO_E, CATTANEO_NU, CATTANEO_R, CATTANEO_P, CATTANEO_MU = 200e3, 0.4995, 5.0, 100.0, 0.3
+CATTANEO_SHIFTS = (3.4e-5, 6.8e-5, 1.02e-4, 1.36e-4, 1.8e-4, 2.25e-4, 2.7e-4, 3.0e-4, 3.24e-4, 6.0e-4)
+CATTANEO_ROWS = (3, 8)  # the shifts whose stick zone is compared
+
+
+def stick_half_width(surface: pd.DataFrame) -> float:
+    """Half the width of the sticking nodes of a surface table [mm], out to half the node
+    spacing beyond the outermost ones (the edge lies between them and the first slipping
+    node)."""
+    stick = np.sort(surface.loc[surface["stick"] > 0.5, "x_mm"].to_numpy())
+    if stick.size < 2:
+        return 0.0
+    spacing = float(np.median(np.diff(stick)))
+    return 0.5 * (stick[-1] - stick[0] + spacing)
+
+
+def cattaneo(workdir: Path, elements_per_a: int = 40) -> list[dict]:
+    """Cattaneo (1938; Johnson, Contact Mechanics, 1985, section 7.1) partial slip of a
+    cylinder under a normal force P then a tangential force Q < mu P: the stick zone is
+    centred with half width c = a sqrt(1 - Q / (mu P)); at Q = mu P the whole contact
+    slides. Q is the FE's (the tangential nodal forces of the contact), a the Hertz half
+    width sqrt(4 P R / (pi E*)) (eq. 4.43)."""
+    from . import freefem
+    from .meshing import BodyMeshSpec, build_body_mesh
+    from .solver_io import ContactOptions, Control, Counterface, Mirror, Step, write_program
+
+    E, nu, R, P, mu = CATTANEO_E, CATTANEO_NU, CATTANEO_R, CATTANEO_P, CATTANEO_MU
+    a = math.sqrt(4.0 * P * R * (1.0 - nu**2) / (math.pi * E))
+    workdir.mkdir(parents=True, exist_ok=True)
+    build_body_mesh(workdir / "mesh.msh", BodyMeshSpec(x_min=-20 * a, x_max=20 * a, depth=20 * a,
+                                                       zone=(-1.3 * a, 1.3 * a), h_contact=a / elements_per_a,
+                                                       h_far=4 * a, zone_depth=0.3 * a))
+    guess = a**2 / (2.0 * R)
+    steps = [Step(Control.FORCE, P * k / 5, guess, False, 1) for k in range(1, 6)]
+    steps += [Step(Control.FORCE, P, guess, False, 1, s) for s in CATTANEO_SHIFTS]
+    write_program(steps, workdir / "program.txt")
+    freefem.run("contact2d.edp", ContactOptions(mesh=workdir / "mesh.msh", program=workdir / "program.txt",
+                                                out=workdir, E=E, nu=nu, mirror=Mirror.NONE, cf=Counterface.CIRCLE,
+                                                cfR=R, mu=mu, coulomb=True, vtk=False), workdir / "freefem.log")
+    run = pd.read_csv(workdir / "steps.tsv", sep="\t")
+    name, rows = "Cattaneo partial slip", []
+    for index in CATTANEO_ROWS:
+        step = 6 + index
+        ratio = float(run["tangential_force"].iloc[step - 1]) / (mu * P)
+        surface = pd.read_csv(workdir / f"surface_{step:04d}.txt", sep=r"\s+")
+        rows.append(comparison(name, f"stick half width c/a at Q/(mu P) = {ratio:.3f}", stick_half_width(surface) / a,
+                               math.sqrt(1.0 - ratio), "Cattaneo: c/a = sqrt(1 - Q/(mu P))", 0.0125))
+    rows.append(comparison(name, "Q/(mu P) at full sliding", run["tangential_force"].iloc[-1] / (mu * P), 1.0,
+                           "Coulomb's law on every node", 1e-9, kind="consistency"))
+    rows.append(bound(name, "largest |q| - mu p at a sticking node / mu p_max", run["friction_violation"].max(), 1e-9,
+                      "<=", "the stick condition |q| <= mu p", kind="consistency"))
+    return rows
