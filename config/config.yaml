@@ -15,6 +15,7 @@ run_sets:
     - val_kogut_etsion
     - val_jackson_green
     - val_finite_strain
+    - val_cattaneo
     - ch4_giwm_hegadekatte
     - ch4_giwm_aisi52100
     - ch4_pin_hegadekatte
@@ -46,6 +47,7 @@ run_sets:
     - val_kogut_etsion
     - val_jackson_green
     - val_finite_strain
+    - val_cattaneo
     - ch4_giwm_hegadekatte
     - ch4_giwm_aisi52100
     - ch4_pin_hegadekatte

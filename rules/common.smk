@@ -117,6 +117,12 @@ def sweeps_of(model):
     return [name for name in SWEEPS if SCENARIOS[name]["model"] == model]
 
 
+def interference_sweeps():
+    """The run static sweeps over the interference ratio: the force-interference curves that
+    sweep_validation holds to the published fits."""
+    return [name for name in sweeps_of("static_contact") if "load.interference_ratio" in SCENARIOS[name]["sweep"]]
+
+
 def is_sweep_member(name):
     return any(name in members for members in SWEEPS.values())
 
@@ -161,7 +167,7 @@ def final_outputs():
         outputs.append(f"{RESULTS}/{name}/summary.json")
         if not (family(name) == "giwm_rolling_sliding" and is_sweep_member(name)):
             outputs += [f"{RESULTS}/{name}/{plot}.png" for plot in models.figures(case(name))]
-    outputs += [f"{RESULTS}/{name}/sweep_validation.png" for name in sweeps_of("static_contact")]
+    outputs += [f"{RESULTS}/{name}/sweep_validation.png" for name in interference_sweeps()]
     outputs += [f"{RESULTS}/{name}/giwm_sweep.png" for name in sweeps_of("giwm_rolling_sliding")]
     outputs.append(f"{RESULTS}/validation.html")
     if HALVED:

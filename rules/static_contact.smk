@@ -178,7 +178,7 @@ rule rough_maps:
 
 rule sweep_validation:
     wildcard_constraints:
-        name="|".join(sweeps_of("static_contact")) or "(?!)",
+        name="|".join(interference_sweeps()) or "(?!)",
     input:
         summaries=lambda wc: expand(f"{RESULTS}/{{member}}/summary.json", member=SWEEPS[wc.name]),
         code=code("scripts/runin/models/static_contact/jobs/sweep_validation.py"),

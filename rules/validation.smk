@@ -23,7 +23,7 @@ rule model_checks:
 rule validation_table:
     input:
         summaries=expand(f"{RESULTS}/{{name}}/summary.json", name=RUN),
-        sweeps=expand(f"{RESULTS}/{{name}}/sweep_validation.csv", name=sweeps_of("static_contact")),
+        sweeps=expand(f"{RESULTS}/{{name}}/sweep_validation.csv", name=interference_sweeps()),
         # the model checks at the full profile (the quick one is for smoke runs and tests)
         checks=[] if PROFILE == "quick" else f"{RESULTS}/model_checks.csv",
         code=code("scripts/validation_table.py"),

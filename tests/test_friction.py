@@ -2,9 +2,18 @@
 slip of a cylinder (runin.solver_checks.cattaneo): the stick zone against the closed form,
 full sliding at Q = mu P, and no sticking node beyond the friction cone."""
 import math
+from pathlib import Path
 
 import pandas as pd
-from runin import solver_checks
+import pytest
+import yaml
+from runin import histories, solver_checks
+from runin.models.static_contact import solve as static_contact
+from runin.models.static_contact.metrics import friction_metrics
+from runin.resolve import resolve
+from runin.scenario import ScenarioError
+
+SCENARIO = Path(__file__).resolve().parents[1] / "config" / "scenarios" / "val_cattaneo.yaml"
 
 
 def test_cattaneo_stick_zone_within_a_node_of_the_closed_form(tmp_path):
@@ -25,3 +34,36 @@ def test_cattaneo_stick_zone_within_a_node_of_the_closed_form(tmp_path):
     full = loaded["tangential_force"].iloc[-1] / (solver_checks.CATTANEO_MU * solver_checks.CATTANEO_P)
     assert math.isclose(full, 1.0, rel_tol=1e-9)
     assert (steps["friction_violation"] <= 1e-9).all()
+
+
+def test_a_static_scenario_takes_a_tangential_force_with_friction(tmp_path):
+    """val_cattaneo at the quick profile (20 elements per half width) through the model's own
+    solve and history: the tangential force reached exactly, the stick half width within a
+    node spacing (b/40) of Cattaneo's, the contact slides nowhere beyond mu p."""
+    raw = yaml.safe_load(SCENARIO.read_text())
+    raw.pop("sweep")
+    raw["load"]["traction_ratio"] = 0.21
+    case, derived = resolve("cattaneo", raw, "quick")
+    static_contact.solve(case, derived, tmp_path, *static_contact.peak_load(case))
+    history = histories.step_history(tmp_path, case["dimension"], friction=True)
+    m = friction_metrics(case, derived, history)
+    assert m["tangential_force_N_per_mm"] == pytest.approx(21.0, rel=1e-9)
+    b = derived["hertz_half_width"]
+    assert abs(m["stick_half_width_mm"] - m["cattaneo_stick_half_width_mm"]) <= b / 40
+    steps = pd.read_csv(tmp_path / "steps.tsv", sep="\t")
+    assert list(steps["control"]) == [1, 3, 2] and (steps["friction_violation"] <= 1e-9).all()
+
+
+def test_friction_keys_are_refused_where_they_do_not_apply():
+    raw = yaml.safe_load(SCENARIO.read_text())
+    raw.pop("sweep")
+    with pytest.raises(ScenarioError, match="beyond it the contact slides"):
+        resolve("gross", {**raw, "load": {"normal_force": "100 N/mm", "traction_ratio": 0.3}})
+    with pytest.raises(ScenarioError, match="with friction"):
+        resolve("none", {key: value for key, value in raw.items() if key != "friction"})
+    with pytest.raises(ScenarioError, match="needs load.normal_force"):
+        resolve("ratio", {**raw, "load": {"interference": "1 um", "traction_ratio": 0.1}})
+    axi = {**raw, "dimension": "axisymmetric", "geometry": {"kind": "sphere_on_flat", "radius": "5 mm"},
+           "load": {"normal_force": "10 N"}}
+    with pytest.raises(ScenarioError, match="axisymmetric"):
+        resolve("axi", axi)

@@ -120,6 +120,10 @@ properties:
       normal_force: {$ref: "#/$defs/quantity"}
       interference: {$ref: "#/$defs/quantity"}
       interference_ratio: {type: number}
+      # static contact with friction (plane strain): the tangential force Q applied after the
+      # normal load, or Q / normal force
+      tangential_force: {$ref: "#/$defs/quantity"}
+      traction_ratio: {type: number, minimum: 0}
       passes: {type: integer, minimum: 1}
   motion:
     type: object

@@ -111,6 +111,17 @@ def contact_edge(x: np.ndarray, p: np.ndarray, active: np.ndarray) -> float:
     return float(min(max(root, x[last]), x[last] + spacing))
 
 
+def stick_half_width(surface: pd.DataFrame) -> float:
+    """Half the width of the sticking nodes of a Coulomb contact's surface table [mm] (column
+    stick), out to half the node spacing beyond the outermost ones (the edge lies between them
+    and the first slipping node); 0 where fewer than two stick."""
+    stick = np.sort(surface.loc[surface["stick"] > 0.5, "x_mm"].to_numpy())
+    if stick.size < 2:
+        return 0.0
+    spacing = float(np.median(np.diff(stick)))
+    return 0.5 * (stick[-1] - stick[0] + spacing)
+
+
 def hertz_fit(surface: pd.DataFrame) -> tuple[float, float]:
     """(p0 [MPa], a [mm]) of the Hertz distribution p = p0 sqrt(1 - r^2/a^2) that fits the
     nodal pressures of a 3D surface best: least squares of p^2 = p0^2 - (p0/a)^2 r^2 over
@@ -128,12 +139,13 @@ def hertz_fit(surface: pd.DataFrame) -> tuple[float, float]:
 
 
 def step_history(run_dir: Path, dimension: str, surfaces: dict[int, pd.DataFrame] | None = None,
-                 current: bool = False) -> pd.DataFrame:
+                 current: bool = False, friction: bool = False) -> pd.DataFrame:
     """One row per load step (CONTRACT history.csv), the first row the unloaded initial state.
 
     `surfaces` (from read_surfaces) saves reading the surface files again. `current`
     (finite strain): the contact's size on the current configuration, at x + u_x of the
-    surface nodes; else on the undeformed one, as small strain has it."""
+    surface nodes; else on the undeformed one, as small strain has it. `friction` (Coulomb
+    stick and slip): the tangential force (N/mm in plane strain) and the stick half width."""
     steps = pd.read_csv(run_dir / "steps.tsv", sep="\t")
     surfaces = surfaces if surfaces is not None else read_surfaces(run_dir)
     line, solid = dimension == "plane_strain", dimension == "3d"
@@ -163,6 +175,9 @@ def step_history(run_dir: Path, dimension: str, surfaces: dict[int, pd.DataFrame
             full = read_surface_3d(run_dir / f"surface_{int(s['step']):04d}.txt")
             row["max_pressure_MPa"] = float(full["p_MPa"].max())
             row["fitted_max_pressure_MPa"], row["fitted_contact_radius_mm"] = hertz_fit(full)
+        if friction:
+            row[force_col.replace("normal", "tangential")] = float(s["tangential_force"])
+            row["stick_half_width_mm"] = stick_half_width(surface)
         if line:
             row["contact_half_width_mm"] = edge
             row["mean_pressure_MPa"] = force / (2.0 * edge) if edge > 0 else 0.0

@@ -113,7 +113,7 @@ def dump_derived(case: dict, derived: dict) -> dict:
             out[key] = None if value is None else _with_unit(value, "stress")
         elif key == "hardening_table":
             out[key] = None if value is None else [[e, _with_unit(s, "stress")] for e, s in value]
-        elif key == "critical_force":
+        elif key in ("critical_force", "tangential_force"):
             out[key] = _with_unit(value, "force_per_length" if case["dimension"] == "plane_strain" else "force")
         else:
             out[key] = _with_unit(value, DERIVED_KINDS[key])

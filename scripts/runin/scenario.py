@@ -74,6 +74,7 @@ def quantity_kinds(dimension: str | None) -> dict[str, str]:
     """QUANTITY_KINDS with the normal force per unit length in plane strain."""
     kinds = dict(QUANTITY_KINDS)
     kinds["load.normal_force"] = "force_per_length" if dimension == "plane_strain" else "force"
+    kinds["load.tangential_force"] = kinds["load.normal_force"]
     return kinds
 
 

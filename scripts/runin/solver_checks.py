@@ -117,17 +117,6 @@ CATTANEO_SHIFTS = (3.4e-5, 6.8e-5, 1.02e-4, 1.36e-4, 1.8e-4, 2.25e-4, 2.7e-4, 3.
 CATTANEO_ROWS = (3, 8)  # the shifts whose stick zone is compared
 
 
-def stick_half_width(surface: pd.DataFrame) -> float:
-    """Half the width of the sticking nodes of a surface table [mm], out to half the node
-    spacing beyond the outermost ones (the edge lies between them and the first slipping
-    node)."""
-    stick = np.sort(surface.loc[surface["stick"] > 0.5, "x_mm"].to_numpy())
-    if stick.size < 2:
-        return 0.0
-    spacing = float(np.median(np.diff(stick)))
-    return 0.5 * (stick[-1] - stick[0] + spacing)
-
-
 def cattaneo(workdir: Path, elements_per_a: int = 40) -> list[dict]:
     """Cattaneo (1938; Johnson, Contact Mechanics, 1985, section 7.1) partial slip of a
     cylinder under a normal force P then a tangential force Q < mu P: the stick zone is
@@ -135,6 +124,7 @@ def cattaneo(workdir: Path, elements_per_a: int = 40) -> list[dict]:
     slides. Q is the FE's (the tangential nodal forces of the contact), a the Hertz half
     width sqrt(4 P R / (pi E*)) (eq. 4.43)."""
     from . import freefem
+    from .histories import stick_half_width
     from .meshing import BodyMeshSpec, build_body_mesh
     from .solver_io import ContactOptions, Control, Counterface, Mirror, Step, write_program
 

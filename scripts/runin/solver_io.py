@@ -73,6 +73,9 @@ class Control(IntEnum):
     DISPLACEMENT = 0  #: the target is the approach [mm]
     FORCE = 1  #: the target is the normal force [N, N/mm in plane strain]
     LIFT_OFF = 2  #: the counterface leaves the body: the residual state
+    #: the approach held, the target the tangential force on the body [N, N/mm in plane
+    #: strain]; Coulomb friction (coulomb) only: the counterface's position is the unknown
+    TANGENTIAL_FORCE = 3
 
 
 class Viscosity(IntEnum):

@@ -76,6 +76,9 @@ EHL_FILM = Check("central film thickness, Pan & Hamrock (um)", "formula_central_
                  "ehl_central_film_thickness_um", "FreeFEM EHL line contact (freefem/ehl_line.edp)", 0.20)
 for _case in ("ch5_lubricated_case1", "ch5_lubricated_case2"):
     STATIC_CHECKS[_case] = [EHL_FILM]
+STATIC_CHECKS["val_cattaneo"] = [
+    Check("stick half width c (mm)", "stick_half_width_mm", "cattaneo_stick_half_width_mm",
+          "Cattaneo: c = b sqrt(1 - Q/(mu P)) (Johnson 1985, section 7.1)", 0.0125)]
 STATIC_CHECKS["ch4_pin_hegadekatte"] = [
     Check("wear depth after 1000 m (um)", "wear_depth_um", "asymptote_wear_depth_um",
           "worn-pin asymptote h^2 = k_D F s / (pi R) (thesis eq. 2.10)", 0.006),

@@ -27,6 +27,7 @@ def defaults(name: str, case: dict, profile: str) -> dict:
     check_geometry(name, case)
     table, tail_slope, E_star = elastic_plastic_body(name, case)
     derived, size, overlap = contact_estimate(name, case, E_star)
+    tangential_load(name, case, derived)
     res, plastic = PROFILES[profile], table is not None
     if rough:
         rough_zone(case, profile, size)
@@ -150,6 +151,36 @@ def contact_estimate(name: str, case: dict, E_star: float) -> tuple[dict, float,
     derived["contact_size_estimate"] = size
     load.setdefault("passes", 1)
     return derived, size, overlap
+
+
+def tangential_load(name: str, case: dict, derived: dict) -> None:
+    """Friction of a static contact: in plane strain Coulomb's stick and slip
+    (freefem/include/friction.idp), with a tangential force applied after the normal load
+    (load.tangential_force, or load.traction_ratio of the normal force) below friction times
+    the normal force; in 3D the fully sliding traction of a 3D pin (no tangential force);
+    refused in axisymmetry (the other models that start from these defaults keep their own).
+    derived["tangential_force"]: Q [N/mm], 0 without one."""
+    load, mu = case["load"], case.get("friction")
+    given = [k for k in ("tangential_force", "traction_ratio") if k in load]
+    derived["tangential_force"] = 0.0
+    if case["model"] != "static_contact":  # the models that start from these defaults use their own friction
+        return
+    if mu is not None and case["dimension"] == "axisymmetric":
+        raise ScenarioError(name, "friction", mu, "not implemented in this version for an axisymmetric static "
+                            "contact: friction runs in plane strain (stick and slip) or 3d (full sliding)")
+    if not given:
+        return
+    key = given[0]
+    if len(given) > 1 or case["dimension"] != "plane_strain" or not mu:
+        raise ScenarioError(name, f"load.{key}", load[key], "expected one of load.tangential_force and "
+                            "load.traction_ratio, with friction (a Coulomb coefficient) in plane_strain")
+    if key == "traction_ratio" and "normal_force" not in load:
+        raise ScenarioError(name, "load.traction_ratio", load[key], "needs load.normal_force (Q is its multiple)")
+    Q = load[key] if key == "tangential_force" else load[key] * load["normal_force"]
+    if "normal_force" in load and not 0.0 <= Q < mu * load["normal_force"]:
+        raise ScenarioError(name, f"load.{key}", load[key], f"expected a tangential force from 0 to below friction x "
+                            f"normal force = {mu * load['normal_force']:.6g} N/mm (beyond it the contact slides)")
+    derived["tangential_force"] = Q
 
 
 def critical_state(case: dict, R: float, E_star: float, nu: float, line: bool) -> dict:

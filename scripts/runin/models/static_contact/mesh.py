@@ -21,21 +21,29 @@ def body_profile(case: dict, derived: dict):
 
 
 def mesh_spec(case: dict, contact_size: float | None = None) -> BodyMeshSpec:
-    """Half body (symmetry or axis at x = 0) for the static cases; sizes from the scenario."""
+    """Half body (symmetry or axis at x = 0) for the static cases, the whole body under
+    Coulomb friction (which the tangential load makes asymmetric); sizes from the scenario."""
     geometry, mesh = case["geometry"], case["mesh"]
     line = case["dimension"] == "plane_strain"
     half_width = geometry["width"] / 2 if line else geometry["width"]
     h = contact_size or mesh["contact_size"]
-    zone = max(mesh["zone_half_width"], h)
-    return BodyMeshSpec(x_min=0.0, x_max=half_width, depth=geometry["depth"], zone=(0.0, min(zone, 0.5 * half_width)),
-                        h_contact=h, h_far=max(mesh["far_size"], h), zone_depth=mesh["zone_depth"],
-                        grading=mesh["grading"], axis=True)
+    zone = min(max(mesh["zone_half_width"], h), 0.5 * half_width)
+    whole = coulomb_friction(case) > 0.0
+    return BodyMeshSpec(x_min=-half_width if whole else 0.0, x_max=half_width, depth=geometry["depth"],
+                        zone=(-zone if whole else 0.0, zone), h_contact=h, h_far=max(mesh["far_size"], h),
+                        zone_depth=mesh["zone_depth"], grading=mesh["grading"], axis=not whole)
 
 
 def sliding_friction(case: dict) -> float:
-    """Coulomb coefficient of the traction mu p along +x in a 3D static solve (0: none); 2D
-    static cases stay frictionless."""
+    """Coulomb coefficient of the traction mu p along +x in a 3D static solve (0: none)."""
     return float(case.get("friction") or 0.0) if case["dimension"] == "3d" else 0.0
+
+
+def coulomb_friction(case: dict) -> float:
+    """Coulomb coefficient of the stick and slip of a plane-strain static contact
+    (freefem/include/friction.idp; 0: frictionless)."""
+    plane = case["model"] == "static_contact" and case["dimension"] == "plane_strain"
+    return float(case.get("friction") or 0.0) if plane else 0.0
 
 
 def block_spec(case: dict, contact_size: float | None = None) -> BlockMeshSpec:

@@ -49,6 +49,8 @@ def static_metrics(case: dict, derived: dict, history: pd.DataFrame) -> dict:
         hertz_size = derived["hertz_half_width" if line else "hertz_radius"]
         metrics["hertz_" + size_col] = hertz_size
         metrics["contact_size_error"] = relative(metrics[size_col], hertz_size)
+    if "stick_half_width_mm" in history:
+        metrics.update(friction_metrics(case, derived, history))
     residual = residual_rows(history)
     metrics["residual_depth_per_cycle_um"] = [float(v) for v in residual["residual_depth_um"]]
     if len(residual) >= 5:
@@ -67,3 +69,17 @@ def jackson_green_metrics(case: dict, derived: dict, interference: float) -> dic
     fit = jackson_green(ratio, R, E_star, nu, Y)
     return {"jackson_green_interference_ratio": ratio, "jackson_green_force_N": fit.force,
             "jackson_green_contact_radius_mm": fit.contact_radius, "jackson_green_hardness_MPa": fit.hardness}
+
+
+def friction_metrics(case: dict, derived: dict, history: pd.DataFrame) -> dict:
+    """The tangential force [N/mm] and stick half width [mm] at the largest tangential force
+    of the last cycle, and Cattaneo's c = b sqrt(1 - Q / (mu P)) (Johnson 1985, section 7.1;
+    b the Hertz half width) where the normal force and Hertz give it."""
+    column = force_column(case["dimension"]).replace("normal", "tangential")
+    last = history[history["pass"] == history["pass"].max()]
+    row = last.loc[last[column].abs().idxmax()]
+    found = {column: float(row[column]), "stick_half_width_mm": float(row["stick_half_width_mm"])}
+    P, mu = case["load"].get("normal_force"), case["friction"]
+    if P and "hertz_half_width" in derived:
+        found["cattaneo_stick_half_width_mm"] = derived["hertz_half_width"] * max(1.0 - row[column] / (mu * P), 0.0) ** 0.5
+    return found

@@ -27,7 +27,7 @@ from ...solver_io import (
 )
 from ...roughness import strip_heights
 from .defaults import rough_indentation
-from .mesh import block_spec, body_profile, mesh_spec, sliding_friction
+from .mesh import block_spec, body_profile, coulomb_friction, mesh_spec, sliding_friction
 
 
 def rough_top(case: dict) -> tuple:
@@ -49,16 +49,19 @@ def solver_script(case: dict) -> str:
 
 
 def program(case: dict, derived: dict, control: str, peak: float) -> list[Step]:
-    """Load steps of every cycle: ramp to `peak`, ramp down, lift off."""
+    """Load steps of every cycle: ramp to `peak`, under friction the tangential force in as
+    many steps at the approach reached, ramp down, lift off."""
     solver = case["solver"]
     n_load, n_unload = solver["load_steps"], solver["unload_steps"]
     code = Control[control.upper()]
     size = derived["contact_size_estimate"]
     guess = size**2 / (2.0 * case["geometry"]["radius"])
-    steps = []
+    Q, steps = derived["tangential_force"], []
     for cycle in range(1, case["load"]["passes"] + 1):
         for k in range(1, n_load + 1):
-            steps.append(Step(code, peak * k / n_load, guess, k == n_load, cycle))
+            steps.append(Step(code, peak * k / n_load, guess, k == n_load and not Q, cycle))
+        for k in range(1, n_load + 1 if Q else 1):  # the tangential force at the held approach
+            steps.append(Step(Control.TANGENTIAL_FORCE, Q * k / n_load, guess, k == n_load, cycle))
         for k in range(n_unload - 1, 0, -1):
             steps.append(Step(code, peak * k / n_unload, guess, False, cycle))
         steps.append(Step(Control.LIFT_OFF, 0.0, 0.0, True, cycle))
@@ -71,12 +74,13 @@ def solver_options(case: dict, derived: dict, workdir: Path) -> ContactOptions:
     geometry = case["geometry"]
     pin = geometry["kind"] == "pin_on_flat"
     solid_mirror = Mirror.HALF if sliding_friction(case) else Mirror.QUARTER
-    mirror = {"plane_strain": Mirror.HALF, "axisymmetric": Mirror.NONE,
+    coulomb = coulomb_friction(case)
+    mirror = {"plane_strain": Mirror.NONE if coulomb else Mirror.HALF, "axisymmetric": Mirror.NONE,
               "3d": Mirror.NONE if rough_indentation(case) else solid_mirror}[case["dimension"]]
     options = ContactOptions(
         mesh=workdir / "mesh.msh", program=workdir / "program.txt", out=workdir,
         axi=Axi.AXISYMMETRIC if case["dimension"] == "axisymmetric" else Axi.PLANE_STRAIN, mirror=mirror,
-        mu=sliding_friction(case), E=derived["body_modulus"], nu=case["material"]["nu"],
+        mu=sliding_friction(case) or coulomb, coulomb=coulomb > 0.0, E=derived["body_modulus"], nu=case["material"]["nu"],
         cf=Counterface.FLAT if pin else Counterface.CIRCLE, cfR=geometry["radius"],
         body=Body.SPHERICAL_CAP if pin else Body.FLAT, bodyR=geometry["radius"],
         finiteStrain=case["kinematics"] == "finite_strain",

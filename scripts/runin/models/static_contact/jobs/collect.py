@@ -7,6 +7,7 @@ import pandas as pd
 from runin import epic, histories, provenance, summary
 from runin.histories import residual_rows
 from runin.models.static_contact import rough, rough_indentation
+from runin.models.static_contact.mesh import coulomb_friction
 from runin.models.static_contact.metrics import static_metrics
 from runin.resolve import load_resolved
 
@@ -16,7 +17,8 @@ out = snakemake.output
 x_max = 3.0 * case["mesh"]["zone_half_width"]
 
 surfaces = histories.read_surfaces(runs[0])
-history = histories.step_history(runs[0], case["dimension"], surfaces, current=case["kinematics"] == "finite_strain")
+history = histories.step_history(runs[0], case["dimension"], surfaces, current=case["kinematics"] == "finite_strain",
+                                 friction=coulomb_friction(case) > 0.0)
 profiles, pressure = histories.surface_tables(surfaces, history, x_max)
 depth = histories.depth_lines(runs[0], history)
 profiles.to_csv(out.profiles, index=False)
