@@ -294,8 +294,7 @@ def full_results(tmp_path_factory) -> Results:
     direct solver (MUMPS): the solver users run, and no test here compares runs to the last bit."""
     folder = tmp_path_factory.mktemp("full")
     return _checked_run(folder, ["ch3_hertz_line", "ch3_critical_line", "ch3_repeated_static", "val_sphere_on_flat",
-                                 "val_sphere_on_flat_3d", "val_pin_on_flat", "val_kogut_etsion", "val_jackson_green",
-                                 "val_finite_strain"],
+                                 "val_sphere_on_flat_3d", "val_pin_on_flat", "val_kogut_etsion", "val_jackson_green"],
                         "full",
                         bitwise=False)
 

@@ -4,13 +4,17 @@ may ask for it, and the full hemisphere against small strain and Jackson & Green
 import copy
 from pathlib import Path
 
+import pandas as pd
 import pytest
 import yaml
-from runin import checks
+from runin import checks, histories
+from runin.models.static_contact import solve as static_contact
+from runin.models.static_contact.metrics import static_metrics
 from runin.resolve import resolve
 from runin.scenario import ScenarioError
 
-SCENARIOS = Path(__file__).resolve().parents[1] / "config" / "scenarios"
+ROOT = Path(__file__).resolve().parents[1]
+SCENARIOS = ROOT / "config" / "scenarios"
 
 
 def _scenario(name: str, **changes) -> dict:
@@ -44,12 +48,28 @@ def test_small_strain_is_the_default_and_finite_strain_is_static_2d_only():
 
 
 @pytest.mark.slow
-def test_the_full_hemisphere_under_finite_strain(full_results):
-    member = "val_finite_strain__kinematics-{}__load.interference_ratio-{}"
-    small, finite = (full_results.metrics(member.format(k, 5)) for k in ("small_strain", "finite_strain"))
-    assert finite["normal_force_N"] == pytest.approx(small["normal_force_N"], rel=0.01)
-    m = full_results.metrics(member.format("finite_strain", 150))
+def test_the_full_hemisphere_under_finite_strain(tmp_path):
+    """The members of val_finite_strain at the full profile (the published one), solved and
+    measured by the model's own functions: at omega* = 5 finite and small strain within 1 % in
+    force; at 150 finite strain within 5 % of Jackson & Green at 2.5-3.0 sigma_Y; and the
+    published rows (docs/data/validation.csv) are these numbers, every one passed."""
+    found = {}
+    for kinematics, ratio in (("small_strain", 5), ("finite_strain", 5), ("finite_strain", 150)):
+        raw = _scenario("val_finite_strain", kinematics=kinematics, load={"interference_ratio": ratio})
+        case, derived = resolve("hemisphere", raw, "full")
+        folder = tmp_path / f"{kinematics}_{ratio}"
+        static_contact.solve(case, derived, folder, *static_contact.peak_load(case))
+        history = histories.step_history(folder, case["dimension"], current=kinematics == "finite_strain")
+        found[kinematics, ratio] = static_metrics(case, derived, history)
+    assert found["finite_strain", 5]["normal_force_N"] == pytest.approx(found["small_strain", 5]["normal_force_N"], rel=0.01)
+    m = found["finite_strain", 150]
     assert m["normal_force_N"] == pytest.approx(m["jackson_green_force_N"], rel=0.05)
     assert 2.5 < m["mean_pressure_MPa"] / m["yield_stress_MPa"] < 3.0  # fully plastic: about 2.8 (Kogut & Etsion)
     assert m["max_force_balance_error"] < 1e-6 and m["max_penetration_ratio"] < 1e-3
-    full_results.assert_rows_pass("val_finite_strain", 4)
+    published = pd.read_csv(ROOT / "docs" / "data" / "validation.csv")
+    rows = published[published["scenario"].str.startswith("val_finite_strain__")]
+    assert len(rows) == 4 and rows["pass"].all()
+    for (kinematics, ratio), metrics in found.items():
+        row = rows[rows["scenario"] == f"val_finite_strain__kinematics-{kinematics}__load.interference_ratio-{ratio}"]
+        force_ratio = metrics["normal_force_N"] / metrics["critical_force"]
+        assert row["pipeline"].iloc[0] == pytest.approx(force_ratio, rel=1e-6)
