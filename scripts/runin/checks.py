@@ -321,7 +321,8 @@ def solid_vs_axisymmetric(workdir: Path) -> list[dict]:
 #: Every check, by name; each takes its work folder.
 CHECKS = {"hertz_formulas": hertz_formulas, "elliptic_hertz": elliptic_hertz, "giwm_models": giwm_models,
           "lubrication_model": lubrication_model, "roughness_parameters": roughness_parameters,
-          "plasticity": plasticity, "finite_strain": finite_strain, "cattaneo": cattaneo, "green_first_yield": green_first_yield, "johnson_rolling": johnson_rolling,
+          "plasticity": plasticity, "finite_strain": finite_strain, "cattaneo": cattaneo,
+          "green_first_yield": green_first_yield, "johnson_rolling": johnson_rolling,
           "tabulated_counterface": tabulated_counterface, "solid_vs_axisymmetric": solid_vs_axisymmetric}
 
 

@@ -22,6 +22,11 @@ def force_column(history_or_dimension) -> str:
     return "normal_force_N_per_mm" if line else "normal_force_N"
 
 
+def tangential_force_column(history_or_dimension) -> str:
+    """Name of the tangential-force column of a Coulomb contact: per unit length in plane strain."""
+    return force_column(history_or_dimension).replace("normal", "tangential")
+
+
 def size_column(history_or_dimension) -> str:
     """Name of the contact-size column: half width (plane strain) or radius."""
     return "contact_half_width_mm" if force_column(history_or_dimension).endswith("per_mm") else "contact_radius_mm"
@@ -176,7 +181,7 @@ def step_history(run_dir: Path, dimension: str, surfaces: dict[int, pd.DataFrame
             row["max_pressure_MPa"] = float(full["p_MPa"].max())
             row["fitted_max_pressure_MPa"], row["fitted_contact_radius_mm"] = hertz_fit(full)
         if friction:
-            row[force_col.replace("normal", "tangential")] = float(s["tangential_force"])
+            row[tangential_force_column(dimension)] = float(s["tangential_force"])
             row["stick_half_width_mm"] = stick_half_width(surface)
         if line:
             row["contact_half_width_mm"] = edge

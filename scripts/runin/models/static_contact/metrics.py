@@ -5,7 +5,7 @@ from __future__ import annotations
 import pandas as pd
 
 from ...analytic import jackson_green, jackson_green_critical
-from ...histories import force_column, peak_rows, residual_rows, size_column
+from ...histories import force_column, peak_rows, residual_rows, size_column, tangential_force_column
 from ...summary import relative
 
 
@@ -75,7 +75,7 @@ def friction_metrics(case: dict, derived: dict, history: pd.DataFrame) -> dict:
     """The tangential force [N/mm] and stick half width [mm] at the largest tangential force
     of the last cycle, and Cattaneo's c = b sqrt(1 - Q / (mu P)) (Johnson 1985, section 7.1;
     b the Hertz half width) where the normal force and Hertz give it."""
-    column = force_column(case["dimension"]).replace("normal", "tangential")
+    column = tangential_force_column(case["dimension"])
     last = history[history["pass"] == history["pass"].max()]
     row = last.loc[last[column].abs().idxmax()]
     found = {column: float(row[column]), "stick_half_width_mm": float(row["stick_half_width_mm"])}
