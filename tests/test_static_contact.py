@@ -146,18 +146,20 @@ def test_minimal_user_scenario_runs_on_derived_defaults(quick_results):
 @pytest.mark.slow
 def test_a_3d_pin_is_the_full_hemisphere_and_meets_hertz(tmp_path):
     """A 3D pin_on_flat meshes the quarter of the full hemisphere (runin.meshing.build_hemisphere_mesh):
-    elastic on a rigid flat, its fitted p0 and contact radius within 2 % of Hertz (full profile)."""
+    elastic on a rigid flat, its fitted p0 and contact radius within 3 % of Hertz on the quick
+    profile's coarse mesh (val_sphere_on_flat_3d holds the full profile's 3D solve to its
+    published tolerance)."""
     from conftest import _checked_run
     extra = tmp_path / "extra.yaml"
     extra.write_text(yaml.safe_dump({"scenarios": {"hemisphere_3d": {
         "model": "static_contact", "dimension": "3d", "geometry": {"kind": "pin_on_flat", "radius": "1 mm"},
         "material": {"E": "200 GPa", "nu": 0.3}, "load": {"normal_force": "10 N"}}}}))
-    results = _checked_run(tmp_path, ["hemisphere_3d"], "full", extra, bitwise=False)
+    results = _checked_run(tmp_path, ["hemisphere_3d"], "quick", extra, bitwise=False)
     _, case, _ = load_resolved(results.path("hemisphere_3d", "resolved.yaml"))
     assert case["geometry"]["width"] == case["geometry"]["depth"] == case["geometry"]["radius"] == 1.0
     m = results.metrics("hemisphere_3d")
-    assert m["fitted_max_pressure_MPa"] == pytest.approx(m["hertz_max_pressure_MPa"], rel=0.02)
-    assert m["fitted_contact_radius_mm"] == pytest.approx(m["hertz_contact_radius_mm"], rel=0.02)
+    assert m["fitted_max_pressure_MPa"] == pytest.approx(m["hertz_max_pressure_MPa"], rel=0.03)
+    assert m["fitted_contact_radius_mm"] == pytest.approx(m["hertz_contact_radius_mm"], rel=0.03)
     _exact_contact(m)
 
 

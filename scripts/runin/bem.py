@@ -30,6 +30,11 @@ import pandas as pd
 
 from .models.rolling_sliding.loop import block_edges, control_of, motion_of
 
+#: PolonskyKeerRey's relative tolerance (on the complementarity of gap and pressure). 1e-10
+#: moves the histories of ch4_rough_pin_real by 2e-6 relative from 1e-12 at a fifth less time
+#: (measured, quick profile): far below the percent the FE loops are compared to.
+CONTACT_TOLERANCE = 1e-10
+
 
 def run(force: float, radius_x: float, radius_y: float, E_star: float, semi_axes: tuple[float, float],
         wear_rate: float, slip: float, revolutions: int, approach: float, cap: float,
@@ -57,7 +62,7 @@ def run(force: float, radius_x: float, radius_y: float, E_star: float, semi_axes
     rows, maps, done = [], [], 0
     while True:
         surface = -(paraboloid + wear[None, :])  # Tamaas presses the rigid surface's heights
-        solver = tm.PolonskyKeerRey(model, surface, 1e-12)
+        solver = tm.PolonskyKeerRey(model, surface, CONTACT_TOLERANCE)
         solver.solve(force / (size_x * size_y))
         p = np.asarray(model.traction).reshape(n_x, n_y)
         in_contact = p > 0.0
@@ -109,7 +114,7 @@ def rough_model(case: dict, derived: dict, domain_factor: float = 4.0):
     load = case["load"]["normal_force"]
 
     def solve(gap: np.ndarray, active) -> "rough.Phase":
-        solver = tm.PolonskyKeerRey(model, -gap.reshape(n_x, n_y), 1e-12)
+        solver = tm.PolonskyKeerRey(model, -gap.reshape(n_x, n_y), CONTACT_TOLERANCE)
         solver.solve(load / (n_x * n_y * h * h))
         p = np.asarray(model.traction, dtype=float).ravel().copy()
         return rough.Phase(p, p * h * h, p > 0.0, math.nan)
@@ -190,7 +195,7 @@ def rough_pin_model(case: dict, derived: dict, pad: int = 1):
         model.E, model.nu = derived["contact_modulus"], 0.0  # E* = E / (1 - nu^2) with nu = 0
         surface = np.full((n, n), -(gap.max() + 1.0))  # far below the pin: open
         surface[inner, inner] = -gap.reshape(size, size)
-        solver = tm.PolonskyKeerRey(model, surface, 1e-12)
+        solver = tm.PolonskyKeerRey(model, surface, CONTACT_TOLERANCE)
         solver.solve(load / (n * n * h * h))
         p = np.asarray(model.traction, dtype=float)[inner, inner].ravel().copy()
         return Phase(p, p * h * h, p > 0.0, math.nan)
