@@ -111,10 +111,30 @@ def finite_strain(workdir: Path) -> list[dict]:
 #: plane-strain block of nearly incompressible material (nu 0.4995: Dundurs' beta 0.001, so
 #: the normal and tangential problems decouple as for two identical bodies), mu 0.3, then
 #: moved sideways (mm, after the normal load) so that Q / (mu P) passes about 0.3 and 0.7
-#: (the rows), and last far enough for full sliding.
+#: (the rows), moved back until Q has fallen by about 0.4 mu P (the unloading row), and last
+#: far enough for full sliding.
 CATTANEO_E, CATTANEO_NU, CATTANEO_R, CATTANEO_P, CATTANEO_MU = 200e3, 0.4995, 5.0, 100.0, 0.3
-CATTANEO_SHIFTS = (3.4e-5, 6.8e-5, 1.02e-4, 1.36e-4, 1.8e-4, 2.25e-4, 2.7e-4, 3.0e-4, 3.24e-4, 6.0e-4)
+CATTANEO_SHIFTS = (3.4e-5, 6.8e-5, 1.02e-4, 1.36e-4, 1.8e-4, 2.25e-4, 2.7e-4, 3.0e-4, 3.24e-4, 2.4e-4, 1.5e-4,
+                   6.0e-4)
 CATTANEO_ROWS = (3, 8)  # the shifts whose stick zone is compared
+CATTANEO_UNLOADED = 10  # the shift back from row 8 whose stick zone is compared
+
+
+def unloaded_stick_zone(workdir: Path, run: pd.DataFrame, a: float) -> dict:
+    """The row of the unloading step: from Q* (row CATTANEO_ROWS[-1]) down to Q the outer
+    annulus slips back and the stick zone is |x| < c' with c'/a = sqrt(1 - (Q* - Q) / (2 mu P))
+    (the superposition of Mindlin & Deresiewicz, J. Appl. Mech. 20, 1953, in plane strain:
+    Johnson, Contact Mechanics, 1985, section 7.3)."""
+    from .histories import stick_half_width
+
+    mu_P = CATTANEO_MU * CATTANEO_P
+    peak = float(run["tangential_force"].iloc[5 + CATTANEO_ROWS[-1]]) / mu_P
+    step = 6 + CATTANEO_UNLOADED
+    ratio = float(run["tangential_force"].iloc[step - 1]) / mu_P
+    surface = pd.read_csv(workdir / f"surface_{step:04d}.txt", sep=r"\s+")
+    quantity = f"stick half width c'/a unloaded from Q*/(mu P) {peak:.3f} to Q/(mu P) = {ratio:.3f}"
+    return comparison("Cattaneo partial slip", quantity, stick_half_width(surface) / a, math.sqrt(1.0 - 0.5 * (peak - ratio)),
+                      "Mindlin-Deresiewicz: c'/a = sqrt(1 - (Q* - Q)/(2 mu P))", 0.0125)
 
 
 def cattaneo(workdir: Path, elements_per_a: int = 40) -> list[dict]:
@@ -149,6 +169,7 @@ def cattaneo(workdir: Path, elements_per_a: int = 40) -> list[dict]:
         surface = pd.read_csv(workdir / f"surface_{step:04d}.txt", sep=r"\s+")
         rows.append(comparison(name, f"stick half width c/a at Q/(mu P) = {ratio:.3f}", stick_half_width(surface) / a,
                                math.sqrt(1.0 - ratio), "Cattaneo: c/a = sqrt(1 - Q/(mu P))", 0.0125))
+    rows.append(unloaded_stick_zone(workdir, run, a))
     rows.append(comparison(name, "Q/(mu P) at full sliding", run["tangential_force"].iloc[-1] / (mu * P), 1.0,
                            "Coulomb's law on every node", 1e-9, kind="consistency"))
     rows.append(bound(name, "largest |q| - mu p at a sticking node / mu p_max", run["friction_violation"].max(), 1e-9,
