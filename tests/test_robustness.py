@@ -8,7 +8,6 @@ import sys
 import time
 
 import hypothesis.strategies as st
-import numpy as np
 import pandas as pd
 import pytest
 import yaml
@@ -20,14 +19,15 @@ from runin.resolve import resolve
 CSVS = ("history.csv", "profiles.csv", "pressure.csv", "stress_depth.csv")
 WALL_TIMES = {"freefem_s", "meshing_s"}  # columns of wall-clock seconds
 #: The quick fixture's scenarios that a killed-run test runs again and compares byte for byte.
-REDONE_ELSEWHERE = {"resumable_pin", "ch3_repeated_static"}
+REDONE_ELSEWHERE = {"resumable_pin", "ch3_repeated_static", "user_rolling"}
 
 
 def test_two_clean_runs_give_identical_csvs(quick_results, tmp_path):
     """The quick fixture's run list again, into a clean folder: every CSV of every scenario
     and the validation table equal to the last bit. Left out here: the wear loop
-    (resumable_pin) and ch3_repeated_static, the longest chains of the list, which
-    test_killed_wear_loop_resumes_to_the_same_numbers and test_killed_run_resumes_to_the_same_numbers
+    (resumable_pin), ch3_repeated_static and the rolling cylinder (user_rolling), the longest
+    chains of the list, which test_killed_wear_loop_resumes_to_the_same_numbers,
+    test_killed_run_resumes_to_the_same_numbers and test_killed_rolling_run_resumes_to_the_same_numbers
     run again into clean folders and compare byte for byte."""
     rerun = [name for name in QUICK_RUN if name not in REDONE_ELSEWHERE]
     done = run_workflow(tmp_path, rerun, configfile=quick_results.folder / "extra.yaml")
@@ -106,7 +106,7 @@ def test_killed_wear_loop_resumes_to_the_same_numbers(quick_results, tmp_path):
 def test_killed_rolling_run_resumes_to_the_same_numbers(quick_results, tmp_path):
     """SIGKILL the workflow while user_rolling's passes are being rolled (its only FreeFEM job,
     after ten steps), start it again: the killed job's output is not taken as complete, it
-    is redone, and the CSVs equal those of the uninterrupted run to 1e-10 relative."""
+    is redone, and the CSVs equal those of the uninterrupted run to the last bit."""
     name = "user_rolling"
     command = [sys.executable, "-m", "snakemake", "--cores", "1", "--nolock", "--configfile",
                str(quick_results.folder / "extra.yaml"), "--config", "profile=quick", BITWISE, f"results={tmp_path}",
@@ -125,11 +125,7 @@ def test_killed_rolling_run_resumes_to_the_same_numbers(quick_results, tmp_path)
     done = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, stdin=subprocess.DEVNULL)
     assert done.returncode == 0, done.stderr[-3000:]
     for csv in ("history.csv", "profiles.csv"):
-        resumed, reference = pd.read_csv(tmp_path / name / csv), pd.read_csv(quick_results.path(name, csv))
-        assert list(resumed.columns) == list(reference.columns) and len(resumed) == len(reference)
-        numeric = reference.select_dtypes("number").columns
-        np.testing.assert_allclose(resumed[numeric].to_numpy(float), reference[numeric].to_numpy(float),
-                                   rtol=1e-10, atol=1e-14, equal_nan=True, err_msg=csv)
+        assert filecmp.cmp(tmp_path / name / csv, quick_results.path(name, csv), shallow=False), csv
 
 
 BAD_VALUES = st.sampled_from(["", "abc", "12 kg", "-3 GPa", "0 mm", "1e999 MPa", "nan MPa", "5 s",
