@@ -68,6 +68,11 @@ def pytest_collection_modifyitems(config, items):
 #: Every test run uses the direct solver that repeats to the last bit, so that runs compare exactly.
 BITWISE = "direct_solver=umfpack"
 
+#: Jobs at a time in the tests' workflow runs: pytest runs two workers (pytest.ini), so one
+#: job each keeps two CPU-bound processes on a two-core machine. Two each (four processes)
+#: cost a quarter more CPU time over the suite (1840 against 1460 CPU seconds, measured).
+WORKFLOW_CORES = "1"
+
 #: The scenarios of the quick fixture: every model, at the quick profile. The sliding wear
 #: loop runs as resumable_pin, three blocks of ch4_pin_podra; ch4_pin_hegadekatte has a
 #: fixture of its own (pin_results), because its 3D friction twin took 170 s of the fixture's
@@ -91,7 +96,7 @@ def run_workflow(results: Path, run: list[str], profile: str = "quick", configfi
                  bitwise: bool = True):
     """Run Snakemake on `run` into `results` (with the workflow's default direct solver where
     not `bitwise`); returns the CompletedProcess."""
-    command = [sys.executable, "-m", "snakemake", "--cores", "2", "--nolock", "-q", "rules",
+    command = [sys.executable, "-m", "snakemake", "--cores", WORKFLOW_CORES, "--nolock", "-q", "rules",
                "--config", f"profile={profile}", f"results={results}", f"run=[{','.join(run)}]"]
     if bitwise:
         command.append(BITWISE)

@@ -6,7 +6,7 @@ import sys
 import pandas as pd
 import pytest
 import yaml
-from conftest import ROOT
+from conftest import ROOT, WORKFLOW_CORES
 
 from runin import halving
 from runin import scenario as scn
@@ -71,7 +71,7 @@ def test_a_halving_run_tabulates_the_headline_of_each_scenario_and_its_variants(
     """ch3_critical_line (plastic: mesh and load steps) and the GIWM pin (step only) at the
     quick profile, through the workflow: the table's values are those of the runs'
     summaries, the halved mesh has more DOFs, and both headlines move by under 3 %."""
-    command = [sys.executable, "-m", "snakemake", "--cores", "2", f"{tmp_path}/halving.csv", "--nolock",
+    command = [sys.executable, "-m", "snakemake", "--cores", WORKFLOW_CORES, f"{tmp_path}/halving.csv", "--nolock",
                "--config", "profile=quick", f"results={tmp_path}", "halving=true",
                "run=[ch3_critical_line,ch4_giwm_hegadekatte]"]
     done = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, stdin=subprocess.DEVNULL)

@@ -12,7 +12,7 @@ import sys
 
 import pytest
 import yaml
-from conftest import ROOT
+from conftest import ROOT, WORKFLOW_CORES
 
 #: A static case, a wear loop of two blocks and a closed-form model, at the quick profile.
 RUN = ["ch3_hertz_line", "short_pin", "ch4_giwm_aisi52100"]
@@ -32,7 +32,7 @@ def _copy_checkout(target):
 
 
 def _snakemake(repo, extra, *args):
-    command = [sys.executable, "-m", "snakemake", "--cores", "2", "--nolock", "--configfile", str(extra),
+    command = [sys.executable, "-m", "snakemake", "--cores", WORKFLOW_CORES, "--nolock", "--configfile", str(extra),
                "--config", "profile=quick", "results=results", f"run=[{','.join(RUN)}]", *args]
     done = subprocess.run(command, cwd=repo, capture_output=True, text=True, stdin=subprocess.DEVNULL)
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]

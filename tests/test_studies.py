@@ -10,7 +10,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from conftest import ROOT
+from conftest import ROOT, WORKFLOW_CORES
 
 STUDY_RULES = {"solve_scaling", "rolling_steps", "rolling_step_row", "rolling_step_study", "rolling_track_row",
                "rolling_track_study", "rough_grid_study", "rolling_3d_steps", "ehl_check",
@@ -27,7 +27,7 @@ PUBLISHED = {"solve_scaling.csv", "solve_scaling.png", "rolling_steps.csv", "rol
 
 def snakemake(results, *args):
     """Snakemake on `args` with a small run list (the studies do not depend on it)."""
-    command = [sys.executable, "-m", "snakemake", "--cores", "2", "--nolock", *args, "--config", "profile=quick",
+    command = [sys.executable, "-m", "snakemake", "--cores", WORKFLOW_CORES, "--nolock", *args, "--config", "profile=quick",
                f"results={results}", "run=[ch3_hertz_line]"]
     done = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, stdin=subprocess.DEVNULL)
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
