@@ -118,6 +118,9 @@ CATTANEO_SHIFTS = (3.4e-5, 6.8e-5, 1.02e-4, 1.36e-4, 1.8e-4, 2.25e-4, 2.7e-4, 3.
                    6.0e-4)
 CATTANEO_ROWS = (3, 8)  # the shifts whose stick zone is compared
 CATTANEO_UNLOADED = 10  # the shift back from row 8 whose stick zone is compared
+#: Its tolerance: under twice the error it is published with (0.0044 at 40 elements per a, 0.35
+#: of a node spacing), so that a doubled error fails, as the rule of the validation table asks.
+CATTANEO_UNLOADED_TOLERANCE = 0.0085
 
 
 def unloaded_stick_zone(workdir: Path, run: pd.DataFrame, a: float) -> dict:
@@ -134,7 +137,7 @@ def unloaded_stick_zone(workdir: Path, run: pd.DataFrame, a: float) -> dict:
     surface = pd.read_csv(workdir / f"surface_{step:04d}.txt", sep=r"\s+")
     quantity = f"stick half width c'/a unloaded from Q*/(mu P) {peak:.3f} to Q/(mu P) = {ratio:.3f}"
     return comparison("Cattaneo partial slip", quantity, stick_half_width(surface) / a, math.sqrt(1.0 - 0.5 * (peak - ratio)),
-                      "Mindlin-Deresiewicz: c'/a = sqrt(1 - (Q* - Q)/(2 mu P))", 0.0125)
+                      "Mindlin-Deresiewicz: c'/a = sqrt(1 - (Q* - Q)/(2 mu P))", CATTANEO_UNLOADED_TOLERANCE)
 
 
 def cattaneo(workdir: Path, elements_per_a: int = 40) -> list[dict]:
