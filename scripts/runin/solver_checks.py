@@ -116,6 +116,7 @@ def finite_strain(workdir: Path) -> list[dict]:
 CATTANEO_E, CATTANEO_NU, CATTANEO_R, CATTANEO_P, CATTANEO_MU = 200e3, 0.4995, 5.0, 100.0, 0.3
 CATTANEO_SHIFTS = (3.4e-5, 6.8e-5, 1.02e-4, 1.36e-4, 1.8e-4, 2.25e-4, 2.7e-4, 3.0e-4, 3.24e-4, 2.4e-4, 1.5e-4,
                    6.0e-4)
+CATTANEO_LOAD_STEPS = 5  # of the normal force, before the shifts
 CATTANEO_ROWS = (3, 8)  # the shifts whose stick zone is compared
 CATTANEO_UNLOADED = 10  # the shift back from row 8 whose stick zone is compared
 #: Its tolerance: under twice the error it is published with (0.0044 at 40 elements per a, 0.35
@@ -123,20 +124,26 @@ CATTANEO_UNLOADED = 10  # the shift back from row 8 whose stick zone is compared
 CATTANEO_UNLOADED_TOLERANCE = 0.0085
 
 
+def stick_zone_at(workdir: Path, run: pd.DataFrame, shift: int, a: float) -> tuple[float, float]:
+    """(Q / (mu P), c / a) after CATTANEO_SHIFTS[shift]: the tangential force of its step and
+    the half width of its sticking nodes (its step follows the CATTANEO_LOAD_STEPS of the
+    normal load)."""
+    from .histories import stick_half_width
+
+    step = CATTANEO_LOAD_STEPS + 1 + shift
+    surface = pd.read_csv(workdir / f"surface_{step:04d}.txt", sep=r"\s+")
+    return float(run["tangential_force"].iloc[step - 1]) / (CATTANEO_MU * CATTANEO_P), stick_half_width(surface) / a
+
+
 def unloaded_stick_zone(workdir: Path, run: pd.DataFrame, a: float) -> dict:
     """The row of the unloading step: from Q* (row CATTANEO_ROWS[-1]) down to Q the outer
     annulus slips back and the stick zone is |x| < c' with c'/a = sqrt(1 - (Q* - Q) / (2 mu P))
     (the superposition of Mindlin & Deresiewicz, J. Appl. Mech. 20, 1953, in plane strain:
     Johnson, Contact Mechanics, 1985, section 7.3)."""
-    from .histories import stick_half_width
-
-    mu_P = CATTANEO_MU * CATTANEO_P
-    peak = float(run["tangential_force"].iloc[5 + CATTANEO_ROWS[-1]]) / mu_P
-    step = 6 + CATTANEO_UNLOADED
-    ratio = float(run["tangential_force"].iloc[step - 1]) / mu_P
-    surface = pd.read_csv(workdir / f"surface_{step:04d}.txt", sep=r"\s+")
+    peak, _ = stick_zone_at(workdir, run, CATTANEO_ROWS[-1], a)
+    ratio, c = stick_zone_at(workdir, run, CATTANEO_UNLOADED, a)
     quantity = f"stick half width c'/a unloaded from Q*/(mu P) {peak:.3f} to Q/(mu P) = {ratio:.3f}"
-    return comparison("Cattaneo partial slip", quantity, stick_half_width(surface) / a, math.sqrt(1.0 - 0.5 * (peak - ratio)),
+    return comparison("Cattaneo partial slip", quantity, c, math.sqrt(1.0 - 0.5 * (peak - ratio)),
                       "Mindlin-Deresiewicz: c'/a = sqrt(1 - (Q* - Q)/(2 mu P))", CATTANEO_UNLOADED_TOLERANCE)
 
 
@@ -147,7 +154,6 @@ def cattaneo(workdir: Path, elements_per_a: int = 40) -> list[dict]:
     slides. Q is the FE's (the tangential nodal forces of the contact), a the Hertz half
     width sqrt(4 P R / (pi E*)) (eq. 4.43)."""
     from . import freefem
-    from .histories import stick_half_width
     from .meshing import BodyMeshSpec, build_body_mesh
     from .solver_io import ContactOptions, Control, Counterface, Mirror, Step, write_program
 
@@ -158,7 +164,8 @@ def cattaneo(workdir: Path, elements_per_a: int = 40) -> list[dict]:
                                                        zone=(-1.3 * a, 1.3 * a), h_contact=a / elements_per_a,
                                                        h_far=4 * a, zone_depth=0.3 * a))
     guess = a**2 / (2.0 * R)
-    steps = [Step(Control.FORCE, P * k / 5, guess, False, 1) for k in range(1, 6)]
+    steps = [Step(Control.FORCE, P * k / CATTANEO_LOAD_STEPS, guess, False, 1)
+             for k in range(1, CATTANEO_LOAD_STEPS + 1)]
     steps += [Step(Control.FORCE, P, guess, False, 1, s) for s in CATTANEO_SHIFTS]
     write_program(steps, workdir / "program.txt")
     freefem.run("contact2d.edp", ContactOptions(mesh=workdir / "mesh.msh", program=workdir / "program.txt",
@@ -166,12 +173,10 @@ def cattaneo(workdir: Path, elements_per_a: int = 40) -> list[dict]:
                                                 cfR=R, mu=mu, coulomb=True, vtk=False), workdir / "freefem.log")
     run = pd.read_csv(workdir / "steps.tsv", sep="\t")
     name, rows = "Cattaneo partial slip", []
-    for index in CATTANEO_ROWS:
-        step = 6 + index
-        ratio = float(run["tangential_force"].iloc[step - 1]) / (mu * P)
-        surface = pd.read_csv(workdir / f"surface_{step:04d}.txt", sep=r"\s+")
-        rows.append(comparison(name, f"stick half width c/a at Q/(mu P) = {ratio:.3f}", stick_half_width(surface) / a,
-                               math.sqrt(1.0 - ratio), "Cattaneo: c/a = sqrt(1 - Q/(mu P))", 0.0125))
+    for shift in CATTANEO_ROWS:
+        ratio, c = stick_zone_at(workdir, run, shift, a)
+        rows.append(comparison(name, f"stick half width c/a at Q/(mu P) = {ratio:.3f}", c, math.sqrt(1.0 - ratio),
+                               "Cattaneo: c/a = sqrt(1 - Q/(mu P))", 0.0125))
     rows.append(unloaded_stick_zone(workdir, run, a))
     rows.append(comparison(name, "Q/(mu P) at full sliding", run["tangential_force"].iloc[-1] / (mu * P), 1.0,
                            "Coulomb's law on every node", 1e-9, kind="consistency"))
