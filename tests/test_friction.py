@@ -1,6 +1,7 @@
 """Coulomb friction with stick and slip (freefem/include/friction.idp) on Cattaneo's partial
 slip of a cylinder (runin.solver_checks.cattaneo): the stick zone against the closed form,
-full sliding at Q = mu P, and no sticking node beyond the friction cone."""
+full sliding at Q = mu P, and no sticking node beyond the friction cone; and on Carter's
+tractive rolling (runin.solver_checks.carter_run): the creep ratio at a held tangential force."""
 import math
 from pathlib import Path
 
@@ -36,6 +37,24 @@ def test_cattaneo_stick_zone_within_a_node_of_the_closed_form(tmp_path):
     assert steps["stick_dofs"].iloc[5:turn + 1].is_monotonic_decreasing and loaded["stick_dofs"].iloc[-1] == 0
     full = loaded["tangential_force"].iloc[-1] / (solver_checks.CATTANEO_MU * solver_checks.CATTANEO_P)
     assert math.isclose(full, 1.0, rel_tol=1e-9)
+    assert (steps["friction_violation"] <= 1e-9).all()
+
+
+def test_tractive_rolling_holds_its_tangential_force_at_carters_creep(tmp_path):
+    """Carter's rolling at Q = 0.5 mu P, 10 elements per half width (the model check runs 20):
+    every rolling step holds Q to 1e-9 of mu P by the turn of the cylinder, whose creep ratio
+    is Carter's within 2 %; the stick zone reaches the leading edge within two node spacings
+    (a/20) and its half width is a sqrt(1 - Q/(mu P)) within one."""
+    run = solver_checks.carter_run(tmp_path, 0.5, 10)
+    steps = pd.read_csv(tmp_path / "steps.tsv", sep="\t")
+    rolling = steps[steps["counterface_x_mm"] != steps["counterface_x_mm"].iloc[0]]
+    mu_P = solver_checks.CATTANEO_MU * solver_checks.CATTANEO_P
+    assert len(rolling) == solver_checks.CARTER_TRACK * solver_checks.CARTER_STEPS_PER_A
+    assert (rolling["control"] == 4).all() and ((rolling["tangential_force"] - 0.5 * mu_P).abs() <= 1e-9 * mu_P).all()
+    a = solver_checks.cylinder_half_width(run["P"])
+    assert run["creep"] == pytest.approx(solver_checks.carter_creep(run["ratio"], a), rel=0.02)
+    assert 1.0 - 2.0 / 20 <= run["leading"] <= 1.0 + 1.0 / 20
+    assert abs(run["half"] - math.sqrt(1.0 - run["ratio"])) <= 1.0 / 20
     assert (steps["friction_violation"] <= 1e-9).all()
 
 

@@ -109,7 +109,7 @@ def test_the_writers_write_the_documented_formats(tmp_path):
     assert (tmp_path / "table.txt").read_text() == "2\n0.0 0.0\n0.5 -0.001\n"
     sio.write_program([sio.Step(sio.Control.FORCE, 1.5, 1e-4, True, 1, -0.25),
                        sio.Step(sio.Control.LIFT_OFF, 0.0, 0.0, False, 2)], tmp_path / "program.txt")
-    assert (tmp_path / "program.txt").read_text() == "2\n1 1.5 0.0001 1 1 -0.25\n2 0.0 0.0 0 2 0.0\n"
+    assert (tmp_path / "program.txt").read_text() == "2\n1 1.5 0.0001 1 1 -0.25 0.0\n2 0.0 0.0 0 2 0.0 0.0\n"
     sio.write_hardening([[0.0, 500.0], [0.5, 1500.0]], 2000.0, tmp_path / "hardening.txt")
     assert (tmp_path / "hardening.txt").read_text() == "2 2000.0\n0.0 500.0\n0.5 1500.0\n"
     heights = np.array([[0.0, 1.0, 2.0], [3.0, 4.0, 5.0]])  # heights[i, j] at (x0 + i s, y0 + j s)

@@ -17,7 +17,7 @@ import pandas as pd
 from . import analytic
 from .models.giwm import model as giwm
 from .resolve import resolve
-from .solver_checks import cattaneo, finite_strain, plasticity
+from .solver_checks import carter, cattaneo, finite_strain, plasticity
 from .validation import HERTZ, bound, comparison
 
 JOHNSON = "Johnson, Contact Mechanics (1985), section 9.4: frictionless line rolling"
@@ -321,7 +321,7 @@ def solid_vs_axisymmetric(workdir: Path) -> list[dict]:
 #: Every check, by name; each takes its work folder.
 CHECKS = {"hertz_formulas": hertz_formulas, "elliptic_hertz": elliptic_hertz, "giwm_models": giwm_models,
           "lubrication_model": lubrication_model, "roughness_parameters": roughness_parameters,
-          "plasticity": plasticity, "finite_strain": finite_strain, "cattaneo": cattaneo,
+          "plasticity": plasticity, "finite_strain": finite_strain, "cattaneo": cattaneo, "carter": carter,
           "green_first_yield": green_first_yield, "johnson_rolling": johnson_rolling,
           "tabulated_counterface": tabulated_counterface, "solid_vs_axisymmetric": solid_vs_axisymmetric}
 

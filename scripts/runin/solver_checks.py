@@ -1,7 +1,8 @@
 """Checks of the FE contact solver on configurations with closed forms of their own (rule
 model_checks, with those of runin.checks): homogeneous compression of a block or cylinder
-(the J2 return map, finite strain) and Cattaneo's partial slip (Coulomb friction with stick
-and slip). Each returns rows of the validation table (runin.validation)."""
+(the J2 return map, finite strain), Cattaneo's partial slip and Carter's tractive rolling
+(Coulomb friction with stick and slip). Each returns rows of the validation table
+(runin.validation)."""
 from __future__ import annotations
 
 import math
@@ -158,7 +159,7 @@ def cattaneo(workdir: Path, elements_per_a: int = 40) -> list[dict]:
     from .solver_io import ContactOptions, Control, Counterface, Mirror, Step, write_program
 
     E, nu, R, P, mu = CATTANEO_E, CATTANEO_NU, CATTANEO_R, CATTANEO_P, CATTANEO_MU
-    a = math.sqrt(4.0 * P * R * (1.0 - nu**2) / (math.pi * E))
+    a = cylinder_half_width(P)
     workdir.mkdir(parents=True, exist_ok=True)
     build_body_mesh(workdir / "mesh.msh", BodyMeshSpec(x_min=-20 * a, x_max=20 * a, depth=20 * a,
                                                        zone=(-1.3 * a, 1.3 * a), h_contact=a / elements_per_a,
@@ -182,4 +183,86 @@ def cattaneo(workdir: Path, elements_per_a: int = 40) -> list[dict]:
                            "Coulomb's law on every node", 1e-9, kind="consistency"))
     rows.append(bound(name, "largest |q| - mu p at a sticking node / mu p_max", run["friction_violation"].max(), 1e-9,
                       "<=", "the stick condition |q| <= mu p", kind="consistency"))
+    return rows
+
+
+#: Carter's case: the cylinder, block and friction of Cattaneo's, pressed by P, then the
+#: tangential force Q = ratio mu P applied by turning the cylinder in place, in steps of
+#: CARTER_RAMP mu P at most (Cattaneo's stick zone), then rolled along +x at that Q (Control.TANGENTIAL_FORCE_ROLLING: the approach held,
+#: the turn of its surface the unknown, so that the creep ratio is 1 + turn / dx) from
+#: CARTER_TRACK / 2 contact half widths a before the block's middle to as far past it in steps
+#: of a / CARTER_STEPS_PER_A, by when the stick zone has moved to the leading edge and the
+#: creep is steady; at Q / (mu P) = CARTER_TRACTION_RATIOS.
+CARTER_TRACTION_RATIOS = (0.3, 0.7)
+CARTER_TRACK = 4.0
+CARTER_STEPS_PER_A = 10
+CARTER_RAMP = 0.1
+#: Its mesh: Cattaneo's block and zone depth, the zone along the whole track; 20 elements per
+#: a (node spacing a/40): a rolling step moves the contact by four nodes.
+CARTER_ELEMENTS_PER_A = 20
+
+
+def cylinder_half_width(P: float) -> float:
+    """Hertz's half width a = sqrt(4 P R / (pi E*)) [mm] of the checks' cylinder under P [N/mm]
+    (Johnson 1985, eq. 4.43; E* = E / (1 - nu^2), the counterface rigid)."""
+    return math.sqrt(4.0 * P * CATTANEO_R * (1.0 - CATTANEO_NU**2) / (math.pi * CATTANEO_E))
+
+
+def carter_creep(ratio: float, a: float) -> float:
+    """Carter's creep ratio of tractive rolling at Q / (mu P) = `ratio`: (mu a / R)(1 -
+    sqrt(1 - Q / (mu P))) (Carter 1926; Johnson, Contact Mechanics, 1985, section 8.2), for
+    the rigid cylinder on the body of Dundurs' beta 0 (the identical pair's combined form)."""
+    return CATTANEO_MU * a / CATTANEO_R * (1.0 - math.sqrt(1.0 - ratio))
+
+
+def carter_run(workdir: Path, ratio: float, elements_per_a: int) -> dict:
+    """Carter's rolling at Q / (mu P) = `ratio`; at its last step: the normal force P [N/mm],
+    ratio (the FE's Q / (mu P)), creep (ratio), half (the sticking nodes' half width / a) and
+    leading (their leading end less the counterface's position, / a); a: Hertz's half width."""
+    from . import freefem
+    from .histories import stick_half_width
+    from .meshing import BodyMeshSpec, build_body_mesh
+    from .solver_io import ContactOptions, Control, Counterface, Mirror, Step, write_program
+
+    E, nu, R, P, mu = CATTANEO_E, CATTANEO_NU, CATTANEO_R, CATTANEO_P, CATTANEO_MU
+    a = cylinder_half_width(P)
+    start, dx = -0.5 * CARTER_TRACK * a, a / CARTER_STEPS_PER_A
+    workdir.mkdir(parents=True, exist_ok=True)
+    build_body_mesh(workdir / "mesh.msh", BodyMeshSpec(
+        x_min=-20 * a, x_max=20 * a, depth=20 * a, zone=(start - 1.3 * a, -start + 1.3 * a),
+        h_contact=a / elements_per_a, h_far=4 * a, zone_depth=0.3 * a))
+    guess, Q = a**2 / (2.0 * R), ratio * mu * P
+    steps = [Step(Control.FORCE, P * k / CATTANEO_LOAD_STEPS, guess, False, 1, start)
+             for k in range(1, CATTANEO_LOAD_STEPS + 1)]
+    ramp = math.ceil(ratio / CARTER_RAMP - 1e-9)
+    steps += [Step(Control.TANGENTIAL_FORCE_ROLLING, Q * k / ramp, guess, False, 1, start) for k in range(1, ramp + 1)]
+    steps += [Step(Control.TANGENTIAL_FORCE_ROLLING, Q, guess, False, 1, start + k * dx)
+              for k in range(1, round(CARTER_TRACK * CARTER_STEPS_PER_A) + 1)]
+    write_program(steps, workdir / "program.txt")
+    freefem.run("contact2d.edp", ContactOptions(mesh=workdir / "mesh.msh", program=workdir / "program.txt",
+                                                out=workdir, E=E, nu=nu, mirror=Mirror.NONE, cf=Counterface.CIRCLE,
+                                                cfR=R, cfX=start, mu=mu, coulomb=True, vtk=False),
+                workdir / "freefem.log")
+    last = pd.read_csv(workdir / "steps.tsv", sep="\t").iloc[-1]
+    surface = pd.read_csv(workdir / f"surface_{len(steps):04d}.txt", sep=r"\s+")
+    stick, half = surface.loc[surface["stick"] > 0.5, "x_mm"], stick_half_width(surface)
+    return {"P": float(last["force"]), "ratio": float(last["tangential_force"]) / (mu * float(last["force"])),
+            "creep": 1.0 + float(last["turn_mm"]) / dx, "half": half / a,
+            "leading": (0.5 * (stick.min() + stick.max()) + half - float(last["counterface_x_mm"])) / a}
+
+
+def carter(workdir: Path, elements_per_a: int = CARTER_ELEMENTS_PER_A) -> list[dict]:
+    """Carter's tractive rolling of a cylinder (carter_run) at CARTER_TRACTION_RATIOS: the
+    steady creep ratio against Carter's law, the stick zone's half width a sqrt(1 - Q / (mu P))
+    and its place at the leading edge, for the FE's Q and P."""
+    name, rows = "Carter tractive rolling", []
+    for ratio in CARTER_TRACTION_RATIOS:
+        run = carter_run(workdir / f"traction_{ratio}", ratio, elements_per_a)
+        q, a = run["ratio"], cylinder_half_width(run["P"])
+        rows += [comparison(name, f"creep ratio at Q/(mu P) = {q:.3f}", run["creep"], carter_creep(q, a),
+                            "Carter: (mu a/R)(1 - sqrt(1 - Q/(mu P)))", 0.025),
+                 comparison(name, f"stick half width c/a at Q/(mu P) = {q:.3f}", run["half"], math.sqrt(1.0 - q),
+                            "Carter: c/a = sqrt(1 - Q/(mu P))", 0.05),
+                 comparison(name, f"stick zone's leading end (x - x_c)/a at Q/(mu P) = {q:.3f}", run["leading"], 1.0,
+                            "Carter: the stick zone at the leading edge", 0.05)]
     return rows

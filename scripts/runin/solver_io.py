@@ -76,6 +76,9 @@ class Control(IntEnum):
     #: the approach held, the target the tangential force on the body [N, N/mm in plane
     #: strain]; Coulomb friction (coulomb) only: the counterface's position is the unknown
     TANGENTIAL_FORCE = 3
+    #: as TANGENTIAL_FORCE, the counterface moved to the step's x and the turn of its surface
+    #: (Step.turn) the unknown: tractive rolling, whose creep ratio is 1 + turn / dx
+    TANGENTIAL_FORCE_ROLLING = 4
 
 
 class Viscosity(IntEnum):
@@ -243,12 +246,16 @@ class Step:
     save: bool
     cycle: int
     x: float = 0.0
+    #: the tangential move of the counterface's surface at the contact by its own rotation over
+    #: the step [mm], beside the move of x (Coulomb friction's stick targets): a cylinder
+    #: rolling on by dx at creep ratio xi turns by -(1 - xi) dx; 0 for a sliding counterface
+    turn: float = 0.0
 
 
 def write_program(steps: list[Step], path: Path) -> None:
     """The program file of freefem/include/program.idp: "n", then n lines
-    "control target guess save cycle x"."""
-    lines = [f"{len(steps)}"] + [f"{int(s.control)} {s.target!r} {s.guess!r} {int(s.save)} {s.cycle} {s.x!r}"
+    "control target guess save cycle x turn"."""
+    lines = [f"{len(steps)}"] + [f"{int(s.control)} {s.target!r} {s.guess!r} {int(s.save)} {s.cycle} {s.x!r} {s.turn!r}"
                                  for s in steps]
     path.write_text("\n".join(lines) + "\n")
 
