@@ -58,6 +58,30 @@ def test_tractive_rolling_holds_its_tangential_force_at_carters_creep(tmp_path):
     assert (steps["friction_violation"] <= 1e-9).all()
 
 
+@pytest.mark.slow
+def test_a_rolling_scenario_holds_its_traction_at_carters_creep(tmp_path):
+    """A rolling_contact cylinder with friction 0.5 and traction ratio 0.3 on an elastic block
+    of Dundurs' beta 0 (nu 0.4995), one pass over 6 half widths at the quick profile (steps of
+    b/4) through the model's own program and history: every rolling step holds Q, the creep
+    ratio of the track's middle half is Carter's within 5 %, and the lift-off leaves no traction."""
+    from runin.models.rolling import solve as rolling
+    from runin.models.rolling.metrics import rolling_metrics
+    raw = {"model": "rolling_contact", "dimension": "plane_strain", "friction": 0.5,
+           "geometry": {"kind": "cylinder_on_flat", "radius": "5 mm", "width": "4 mm", "depth": "2 mm"},
+           "material": {"E": "200 GPa", "nu": 0.4995}, "motion": {"rolling_half_widths": 6},
+           "load": {"normal_force": "100 N/mm", "traction_ratio": 0.3, "passes": 1},
+           "mesh": {"elements_per_contact": 4, "grading": 0.3}, "solver": {"rolling_step_fraction": 0.25}}
+    case, derived = resolve("tractive", raw, "quick")
+    rolling.solve(case, derived, tmp_path, tmp_path / "freefem.log")
+    history, _, per_pass = rolling.collect(case, derived, tmp_path)
+    rolled = history[history["creep_ratio"].notna()]
+    assert len(rolled) == 24 and (rolled["tangential_force_N_per_mm"] - 30.0).abs().max() <= 1e-9 * 50.0
+    m = rolling_metrics(case, derived, per_pass)
+    b = derived["hertz_half_width"]
+    assert m["creep_ratio"] == pytest.approx(0.5 * b / 5.0 * (1.0 - math.sqrt(1.0 - 0.6)), rel=0.05)
+    assert history["tangential_force_N_per_mm"].iloc[-1] == 0.0 and (history["stick_dofs"] >= 0).all()
+
+
 def test_a_static_scenario_takes_a_tangential_force_with_friction(tmp_path):
     """val_cattaneo at the quick profile (20 elements per half width) through the model's own
     solve and history: the tangential force reached exactly, the stick half width within a
@@ -89,3 +113,8 @@ def test_friction_keys_are_refused_where_they_do_not_apply():
            "load": {"normal_force": "10 N"}}
     with pytest.raises(ScenarioError, match="axisymmetric"):
         resolve("axi", axi)
+    ball = {"model": "rolling_contact", "dimension": "3d", "friction": 0.3,
+            "geometry": {"kind": "sphere_on_flat", "radius": "5 mm"}, "material": {"E": "200 GPa", "nu": 0.3},
+            "load": {"normal_force": "10 N"}, "motion": {"rolling_distance": "0.5 mm"}}
+    with pytest.raises(ScenarioError, match="rolls a cylinder in plane_strain"):
+        resolve("ball", ball)

@@ -79,6 +79,8 @@ class Control(IntEnum):
     #: as TANGENTIAL_FORCE, the counterface moved to the step's x and the turn of its surface
     #: (Step.turn) the unknown: tractive rolling, whose creep ratio is 1 + turn / dx
     TANGENTIAL_FORCE_ROLLING = 4
+    #: as TANGENTIAL_FORCE_ROLLING, the normal force held at the last step's instead of the approach
+    TANGENTIAL_FORCE_ROLLING_AT_FORCE = 5
 
 
 class Viscosity(IntEnum):

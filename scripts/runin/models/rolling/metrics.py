@@ -31,6 +31,9 @@ def rolling_metrics(case: dict, derived: dict, per_pass: dict, ratio: float = 0.
         value = final.get(key)  # plane strain, where the last pass saved its field (plastic_depth)
         if value is not None and not math.isnan(value):
             metrics[key] = value
+    for key in ("tangential_force_N_per_mm", "creep_ratio"):  # tractive rolling
+        if key in per_pass:
+            metrics[key] = per_pass[key]
     if "summits" in per_pass:  # a rough 3D strip: its highest summits in the rolled band
         metrics["summits"] = per_pass["summits"]
     if "wear_depth_um" in final:  # rolling with slip: the wear after the last revolution

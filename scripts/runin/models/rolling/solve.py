@@ -1,6 +1,7 @@
-"""Rolling contact: a rigid cylinder rolls, frictionless, over an elastic-plastic block in
-plane strain, pass after pass (thesis section 3.3), smooth or rough (section 3.4: a
-roughness block of the scenario makes the block's top profile, summits at y = 0).
+"""Rolling contact: a rigid cylinder rolls, frictionless or with Coulomb friction at a held
+tangential force (tractive rolling), over an elastic-plastic block in plane strain, pass
+after pass (thesis section 3.3), smooth or rough (section 3.4: a roughness block of the
+scenario makes the block's top profile, summits at y = 0).
 
 One FreeFEM run (contact2d.edp) takes the whole load program: per pass, a ramp to the
 normal force (or interference) at the start of the track, then increments of the
@@ -17,6 +18,7 @@ Units: mm, N, MPa.
 """
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -30,6 +32,7 @@ from ...meshing import build_block_mesh, build_body_mesh
 from ...roughness import Surface, strip_heights, summit_labels
 from ...scenario import is_rough
 from ...solver_io import Body, Control, Mirror, Step, write_height_map, write_program
+from ..static_contact.mesh import coulomb_friction
 from ..static_contact.solve import body_profile, solver_options
 from .mesh import block_spec, is_3d, mesh_spec, rolled_from, track
 from .plastic_depth import plastic_depths
@@ -68,10 +71,30 @@ def shown_passes(passes: int) -> list[int]:
     return sorted({1, passes, *range(10, passes + 1, 10)})
 
 
+#: Tractive rolling: the tangential force is applied at the start of each pass in steps of at
+#: most this share of friction x normal force (a larger one leaves the stick-slip Newton
+#: cycling), the cylinder turning in place.
+TRACTION_RAMP = 0.1
+
+
+def traction_steps(case: dict, derived: dict) -> int:
+    """The steps of the tangential force's ramp at the start of each pass (0 frictionless), in
+    shares of friction x the normal force, or under interference control x the force of its
+    estimated half width b, pi E* b^2 / (4 R) (Hertz, Johnson 1985 eq. 4.43)."""
+    if not coulomb_friction(case):
+        return 0
+    b, R = derived["contact_size_estimate"], case["geometry"]["radius"]
+    normal = case["load"].get("normal_force", math.pi * derived["contact_modulus"] * b**2 / (4.0 * R))
+    return max(1, math.ceil(derived["tangential_force"] / (TRACTION_RAMP * case["friction"] * normal) - 1e-9))
+
+
 def program(case: dict, derived: dict) -> list[Step]:
     """Every pass: ramp to the load at the lead-in's start (the track's, without one), roll to
     the track's end, lift off; the fields are saved with the counterface nearest the track
-    middle and after lift-off (shown passes)."""
+    middle and after lift-off (shown passes). With friction the tangential force follows the
+    normal ramp in traction_steps at the start, the cylinder turning in place, and every
+    rolling step holds it (controls 4 and 5 of freefem/include/newton.idp: the approach or the
+    normal force held, the cylinder's turn the unknown)."""
     load = case["load"]
     control = "force" if "normal_force" in load else "displacement"
     peak = load["normal_force"] if control == "force" else load["interference"]
@@ -80,11 +103,16 @@ def program(case: dict, derived: dict) -> list[Step]:
     guess = size**2 / (2.0 * case["geometry"]["radius"])
     x0, x1 = rolled_from(case, derived), track(case, derived)[1]
     positions, middle = rolled_positions(case, derived)
-    steps, shown = [], shown_passes(load["passes"])
+    steps, shown, ramp = [], shown_passes(load["passes"]), traction_steps(case, derived)
+    rolling, target = code, peak
+    if ramp:
+        rolling = Control.TANGENTIAL_FORCE_ROLLING_AT_FORCE if control == "force" else Control.TANGENTIAL_FORCE_ROLLING
+        target = derived["tangential_force"]
     for cycle in range(1, load["passes"] + 1):
         save = cycle in shown
         steps += [Step(code, peak * k / n_load, guess, False, cycle, x0) for k in range(1, n_load + 1)]
-        steps += [Step(code, peak, guess, save and i == middle, cycle, float(x)) for i, x in enumerate(positions)]
+        steps += [Step(rolling, target * k / ramp, guess, False, cycle, x0) for k in range(1, ramp + 1)]
+        steps += [Step(rolling, target, guess, save and i == middle, cycle, float(x)) for i, x in enumerate(positions)]
         steps.append(Step(Control.LIFT_OFF, 0.0, 0.0, save, cycle, x1))
     return steps
 
@@ -102,7 +130,7 @@ def middle_steps(case: dict, derived: dict) -> list[int]:
     """Per pass, the number of its loaded step with the counterface nearest the track middle
     (a pass: load_steps of ramp, the rolling steps, the lift-off)."""
     positions, middle = rolled_positions(case, derived)
-    ramp = case["solver"]["load_steps"]
+    ramp = case["solver"]["load_steps"] + traction_steps(case, derived)
     per_pass = ramp + len(positions) + 1
     return [cycle * per_pass + ramp + middle + 1 for cycle in range(case["load"]["passes"])]
 
@@ -202,6 +230,8 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
     add_residual_depth(history, table)
     info = read_info(run_dir)
     extra = {} if fresh.summits is None else {"summits": summit_positions(nodes, fresh)}
+    if coulomb_friction(case):
+        extra.update(tractive_metrics(case, derived, history))
     columns = ["step", "pass", "loaded", "x_mm"] + (["y_mm"] if is_3d(case) else []) + ["z_um"]
     _, _, dx = track(case, derived)
     return history.drop(columns="loaded"), pd.concat(profiles, ignore_index=True)[columns], {
@@ -209,10 +239,31 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
         "dofs": info["ndof"], "rolling_step_mm": dx, **extra}
 
 
+def tractive_columns(steps: pd.DataFrame) -> pd.DataFrame:
+    """Tractive rolling's per-step columns (steps.tsv): the tangential force on the body
+    [N/mm], the sticking contact DOFs, and the creep ratio 1 + turn / dx of each rolling step
+    (dx its move, turn the cylinder's; NaN where the cylinder does not move)."""
+    move = steps["counterface_x_mm"].diff()
+    rolling = (steps["cycle"].diff() == 0) & (move.abs() > 0.0)
+    creep = 1.0 + steps["turn_mm"] / move.where(rolling, 1.0)
+    return pd.DataFrame({"tangential_force_N_per_mm": steps["tangential_force"], "stick_dofs": steps["stick_dofs"],
+                         "creep_ratio": creep.where(rolling)})
+
+
+def tractive_metrics(case: dict, derived: dict, history: pd.DataFrame) -> dict:
+    """The tangential force held [N/mm] and the creep ratio of the last pass, the mean over its
+    steps in the middle half of the track (Carter's steady state, where the track is long)."""
+    x0, x1, _ = track(case, derived)
+    last = history[(history["pass"] == history["pass"].max()) & history["creep_ratio"].notna()]
+    middle = last[(last["counterface_x_mm"] - 0.5 * (x0 + x1)).abs() <= 0.25 * (x1 - x0)]
+    return {"tangential_force_N_per_mm": derived["tangential_force"], "creep_ratio": float(middle["creep_ratio"].mean())}
+
+
 def step_history(case: dict, derived: dict, steps: pd.DataFrame) -> pd.DataFrame:
     """The history of the solver's steps (steps.tsv), one row per step, with row 0 the fresh
     block: pass, counterface position [mm], force, interference [um], maximum pressure and
-    von Mises stress [MPa], plastic strain, whether loaded; with wear (rolling with slip)
+    von Mises stress [MPa], plastic strain, whether loaded; with friction the tangential
+    force, sticking DOFs and creep ratio (tractive_columns); with wear (rolling with slip)
     also the revolutions (passes), the slid distance slip x rolled [m], the time rolled / V1
     [s] and the deepest wear [um]."""
     history = pd.DataFrame({
@@ -224,6 +275,9 @@ def step_history(case: dict, derived: dict, steps: pd.DataFrame) -> pd.DataFrame
     })
     first = {column: 0.0 for column in history.columns}
     first.update(step=0, **{"pass": 0, "loaded": False, "counterface_x_mm": float(steps["counterface_x_mm"].iloc[0])})
+    if coulomb_friction(case):  # tractive rolling
+        history = history.join(tractive_columns(steps))
+        first.update(tangential_force_N_per_mm=0.0, stick_dofs=0, creep_ratio=math.nan)
     history = pd.concat([pd.DataFrame([first]), history], ignore_index=True)
     if is_worn(case):  # rolling with slip: the rolled and slid distances, the time, the wear
         distance = np.cumsum(np.abs(np.diff(steps["counterface_x_mm"], prepend=steps["counterface_x_mm"].iloc[0]))

@@ -154,17 +154,21 @@ def contact_estimate(name: str, case: dict, E_star: float) -> tuple[dict, float,
 
 
 def tangential_load(name: str, case: dict, derived: dict) -> None:
-    """Friction of a static contact: in plane strain Coulomb's stick and slip
+    """Friction of a static or rolling contact: in plane strain Coulomb's stick and slip
     (freefem/include/friction.idp), with a tangential force applied after the normal load
     (load.tangential_force, or load.traction_ratio of the normal force) below friction times
-    the normal force; in 3D the fully sliding traction of a 3D pin (no tangential force);
-    refused in axisymmetry (the other models that start from these defaults keep their own).
+    the normal force, and held while a cylinder rolls (tractive rolling); in 3D the fully
+    sliding traction of a static 3D pin (no tangential force); refused in axisymmetry and for
+    a rolling ball (the wear models that start from these defaults keep their own).
     derived["tangential_force"]: Q [N/mm], 0 without one."""
     load, mu = case["load"], case.get("friction")
     given = [k for k in ("tangential_force", "traction_ratio") if k in load]
     derived["tangential_force"] = 0.0
-    if case["model"] != "static_contact":  # the models that start from these defaults use their own friction
+    if case["model"] not in ("static_contact", "rolling_contact"):  # the wear models use their own friction
         return
+    if mu is not None and case["model"] == "rolling_contact" and case["dimension"] != "plane_strain":
+        raise ScenarioError(name, "friction", mu, "not implemented in this version: rolling with friction (tractive "
+                            "rolling) rolls a cylinder in plane_strain")
     if mu is not None and case["dimension"] == "axisymmetric":
         raise ScenarioError(name, "friction", mu, "not implemented in this version for an axisymmetric static "
                             "contact: friction runs in plane strain (stick and slip) or 3d (full sliding)")

@@ -40,9 +40,9 @@ def sliding_friction(case: dict) -> float:
 
 
 def coulomb_friction(case: dict) -> float:
-    """Coulomb coefficient of the stick and slip of a plane-strain static contact
+    """Coulomb coefficient of the stick and slip of a plane-strain static or rolling contact
     (freefem/include/friction.idp; 0: frictionless)."""
-    plane = case["model"] == "static_contact" and case["dimension"] == "plane_strain"
+    plane = case["model"] in ("static_contact", "rolling_contact") and case["dimension"] == "plane_strain"
     return float(case.get("friction") or 0.0) if plane else 0.0
 
 
