@@ -58,28 +58,50 @@ def test_tractive_rolling_holds_its_tangential_force_at_carters_creep(tmp_path):
     assert (steps["friction_violation"] <= 1e-9).all()
 
 
-@pytest.mark.slow
-def test_a_rolling_scenario_holds_its_traction_at_carters_creep(tmp_path):
-    """A rolling_contact cylinder with friction 0.5 and traction ratio 0.3 on an elastic block
-    of Dundurs' beta 0 (nu 0.4995), one pass over 6 half widths at the quick profile (steps of
-    b/4) through the model's own program and history: every rolling step holds Q, the creep
-    ratio of the track's middle half is Carter's within 5 %, and the lift-off leaves no traction."""
+#: The tractive rolling of the scenario tests: an elastic block of Dundurs' beta 0 (nu 0.4995),
+#: friction 0.5, one pass over 6 half widths at the quick profile in steps of b/4.
+TRACTIVE = {"model": "rolling_contact", "dimension": "plane_strain", "friction": 0.5,
+            "geometry": {"kind": "cylinder_on_flat", "radius": "5 mm", "width": "4 mm", "depth": "2 mm"},
+            "material": {"E": "200 GPa", "nu": 0.4995}, "motion": {"rolling_half_widths": 6},
+            "load": {"normal_force": "100 N/mm", "passes": 1},
+            "mesh": {"elements_per_contact": 4, "grading": 0.3}, "solver": {"rolling_step_fraction": 0.25}}
+
+
+def tractive_run(folder: Path, load: dict, motion: dict):
+    """TRACTIVE with `load` and `motion` added, solved and collected: (case, derived, history, metrics)."""
     from runin.models.rolling import solve as rolling
     from runin.models.rolling.metrics import rolling_metrics
-    raw = {"model": "rolling_contact", "dimension": "plane_strain", "friction": 0.5,
-           "geometry": {"kind": "cylinder_on_flat", "radius": "5 mm", "width": "4 mm", "depth": "2 mm"},
-           "material": {"E": "200 GPa", "nu": 0.4995}, "motion": {"rolling_half_widths": 6},
-           "load": {"normal_force": "100 N/mm", "traction_ratio": 0.3, "passes": 1},
-           "mesh": {"elements_per_contact": 4, "grading": 0.3}, "solver": {"rolling_step_fraction": 0.25}}
+    raw = {**TRACTIVE, "load": {**TRACTIVE["load"], **load}, "motion": {**TRACTIVE["motion"], **motion}}
     case, derived = resolve("tractive", raw, "quick")
-    rolling.solve(case, derived, tmp_path, tmp_path / "freefem.log")
-    history, _, per_pass = rolling.collect(case, derived, tmp_path)
+    rolling.solve(case, derived, folder, folder / "freefem.log")
+    history, _, per_pass = rolling.collect(case, derived, folder)
+    return case, derived, history, rolling_metrics(case, derived, per_pass)
+
+
+@pytest.mark.slow
+def test_a_rolling_scenario_holds_its_traction_at_carters_creep(tmp_path):
+    """TRACTIVE at traction ratio 0.3 through the model's own program and history: every
+    rolling step holds Q, the creep ratio of the track's middle half is Carter's within 5 %,
+    and the lift-off leaves no traction."""
+    _, derived, history, m = tractive_run(tmp_path, {"traction_ratio": 0.3}, {})
     rolled = history[history["creep_ratio"].notna()]
     assert len(rolled) == 24 and (rolled["tangential_force_N_per_mm"] - 30.0).abs().max() <= 1e-9 * 50.0
-    m = rolling_metrics(case, derived, per_pass)
     b = derived["hertz_half_width"]
     assert m["creep_ratio"] == pytest.approx(0.5 * b / 5.0 * (1.0 - math.sqrt(1.0 - 0.6)), rel=0.05)
     assert history["tangential_force_N_per_mm"].iloc[-1] == 0.0 and (history["stick_dofs"] >= 0).all()
+
+
+@pytest.mark.slow
+def test_a_rolling_scenario_at_a_creep_beyond_carters_slides(tmp_path):
+    """TRACTIVE at a prescribed creep ratio of 0.02, four times Carter's at full slip (mu b / R):
+    every rolling step rolls at that creep; Q builds as the surface is carried along (by about
+    Cattaneo's full-slip shift, three steps here), then the whole contact slides, Q = mu P."""
+    _, derived, history, m = tractive_run(tmp_path, {}, {"creep_ratio": 0.02})
+    rolled = history[history["creep_ratio"].notna()]
+    assert len(rolled) == 24 and (rolled["creep_ratio"] - 0.02).abs().max() <= 1e-9
+    assert rolled["tangential_force_N_per_mm"].iloc[:3].is_monotonic_increasing
+    assert (rolled["tangential_force_N_per_mm"].iloc[3:] - 50.0).abs().max() <= 1e-6 * 50.0
+    assert (rolled["stick_dofs"].iloc[3:] == 0).all() and m["tangential_force_N_per_mm"] == pytest.approx(50.0)
 
 
 def test_a_static_scenario_takes_a_tangential_force_with_friction(tmp_path):
@@ -118,3 +140,6 @@ def test_friction_keys_are_refused_where_they_do_not_apply():
             "load": {"normal_force": "10 N"}, "motion": {"rolling_distance": "0.5 mm"}}
     with pytest.raises(ScenarioError, match="rolls a cylinder in plane_strain"):
         resolve("ball", ball)
+    with pytest.raises(ScenarioError, match="prescribed creep ratio or tangential force"):
+        resolve("creep", {**{k: v for k, v in TRACTIVE.items() if k != "friction"},
+                          "motion": {**TRACTIVE["motion"], "creep_ratio": 0.01}})

@@ -120,8 +120,8 @@ properties:
       normal_force: {$ref: "#/$defs/quantity"}
       interference: {$ref: "#/$defs/quantity"}
       interference_ratio: {type: number}
-      # static contact with friction (plane strain): the tangential force Q applied after the
-      # normal load, or Q / normal force
+      # static contact or rolling cylinder with friction (plane strain): the tangential force Q
+      # applied after the normal load (and held while rolling), or Q / normal force
       tangential_force: {$ref: "#/$defs/quantity"}
       traction_ratio: {type: number, minimum: 0}
       passes: {type: integer, minimum: 1}
@@ -134,6 +134,9 @@ properties:
       # rolled before the track each pass, so that the track rolls past the entry transient
       lead_in_distance: {$ref: "#/$defs/quantity"}
       lead_in_half_widths: {type: number, minimum: 0}
+      # tractive rolling with friction at a prescribed creep ratio instead of a tangential force:
+      # the cylinder's surface moves by creep_ratio x the rolled distance relative to the body
+      creep_ratio: {type: number, exclusiveMinimum: 0, maximum: 1}
       sliding_distance: {$ref: "#/$defs/quantity"}
       revolutions: {type: number}
       velocity_1: {$ref: "#/$defs/quantity"}

@@ -78,10 +78,11 @@ TRACTION_RAMP = 0.1
 
 
 def traction_steps(case: dict, derived: dict) -> int:
-    """The steps of the tangential force's ramp at the start of each pass (0 frictionless), in
+    """The steps of the tangential force's ramp at the start of each pass (0 frictionless or at
+    a prescribed creep ratio), in
     shares of friction x the normal force, or under interference control x the force of its
     estimated half width b, pi E* b^2 / (4 R) (Hertz, Johnson 1985 eq. 4.43)."""
-    if not coulomb_friction(case):
+    if not coulomb_friction(case) or "creep_ratio" in case["motion"]:
         return 0
     b, R = derived["contact_size_estimate"], case["geometry"]["radius"]
     normal = case["load"].get("normal_force", math.pi * derived["contact_modulus"] * b**2 / (4.0 * R))
@@ -94,7 +95,8 @@ def program(case: dict, derived: dict) -> list[Step]:
     middle and after lift-off (shown passes). With friction the tangential force follows the
     normal ramp in traction_steps at the start, the cylinder turning in place, and every
     rolling step holds it (controls 4 and 5 of freefem/include/newton.idp: the approach or the
-    normal force held, the cylinder's turn the unknown)."""
+    normal force held, the cylinder's turn the unknown); at a prescribed creep ratio xi every
+    rolling step of dx turns the cylinder by -(1 - xi) dx at the load."""
     load = case["load"]
     control = "force" if "normal_force" in load else "displacement"
     peak = load["normal_force"] if control == "force" else load["interference"]
@@ -104,7 +106,7 @@ def program(case: dict, derived: dict) -> list[Step]:
     x0, x1 = rolled_from(case, derived), track(case, derived)[1]
     positions, middle = rolled_positions(case, derived)
     steps, shown, ramp = [], shown_passes(load["passes"]), traction_steps(case, derived)
-    rolling, target = code, peak
+    rolling, target, creep = code, peak, case["motion"].get("creep_ratio", 1.0)
     if ramp:
         rolling = Control.TANGENTIAL_FORCE_ROLLING_AT_FORCE if control == "force" else Control.TANGENTIAL_FORCE_ROLLING
         target = derived["tangential_force"]
@@ -112,7 +114,9 @@ def program(case: dict, derived: dict) -> list[Step]:
         save = cycle in shown
         steps += [Step(code, peak * k / n_load, guess, False, cycle, x0) for k in range(1, n_load + 1)]
         steps += [Step(rolling, target * k / ramp, guess, False, cycle, x0) for k in range(1, ramp + 1)]
-        steps += [Step(rolling, target, guess, save and i == middle, cycle, float(x)) for i, x in enumerate(positions)]
+        moves = np.diff(positions, prepend=x0)
+        steps += [Step(rolling, target, guess, save and i == middle, cycle, float(x), -(1.0 - creep) * float(dx))
+                  for i, (x, dx) in enumerate(zip(positions, moves))]
         steps.append(Step(Control.LIFT_OFF, 0.0, 0.0, save, cycle, x1))
     return steps
 
@@ -251,12 +255,13 @@ def tractive_columns(steps: pd.DataFrame) -> pd.DataFrame:
 
 
 def tractive_metrics(case: dict, derived: dict, history: pd.DataFrame) -> dict:
-    """The tangential force held [N/mm] and the creep ratio of the last pass, the mean over its
-    steps in the middle half of the track (Carter's steady state, where the track is long)."""
+    """The tangential force [N/mm] and the creep ratio of the last pass, the means over its
+    steps in the middle half of the track (Carter's steady state, where the track is long):
+    one is held, the other follows."""
     x0, x1, _ = track(case, derived)
     last = history[(history["pass"] == history["pass"].max()) & history["creep_ratio"].notna()]
     middle = last[(last["counterface_x_mm"] - 0.5 * (x0 + x1)).abs() <= 0.25 * (x1 - x0)]
-    return {"tangential_force_N_per_mm": derived["tangential_force"], "creep_ratio": float(middle["creep_ratio"].mean())}
+    return {key: float(middle[key].mean()) for key in ("tangential_force_N_per_mm", "creep_ratio")}
 
 
 def step_history(case: dict, derived: dict, steps: pd.DataFrame) -> pd.DataFrame:

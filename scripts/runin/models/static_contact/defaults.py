@@ -169,6 +169,10 @@ def tangential_load(name: str, case: dict, derived: dict) -> None:
     if mu is not None and case["model"] == "rolling_contact" and case["dimension"] != "plane_strain":
         raise ScenarioError(name, "friction", mu, "not implemented in this version: rolling with friction (tractive "
                             "rolling) rolls a cylinder in plane_strain")
+    if "creep_ratio" in case.get("motion", {}) and (not mu or given or case["model"] != "rolling_contact"):
+        raise ScenarioError(name, "motion.creep_ratio", case["motion"]["creep_ratio"], "a rolling cylinder with "
+                            "friction rolls at a prescribed creep ratio or tangential force: give friction and "
+                            "no load.tangential_force or load.traction_ratio")
     if mu is not None and case["dimension"] == "axisymmetric":
         raise ScenarioError(name, "friction", mu, "not implemented in this version for an axisymmetric static "
                             "contact: friction runs in plane strain (stick and slip) or 3d (full sliding)")
