@@ -82,7 +82,7 @@ studies:
       long_block_lead_in: {width: 60 mm, lead_in_half_widths: 20}
       long_block_lead_in_force_control: {width: 60 mm, lead_in_half_widths: 20, force_of: long_block_lead_in}
       long_block_long_lead_in: {width: 60 mm, lead_in_half_widths: 40}
-  # Shakedown and ratcheting of frictionless line rolling (scripts/studies/rolling_shakedown.py):
+  # Shakedown and ratcheting of line rolling (scripts/studies/rolling_shakedown.py):
   # a rigid cylinder of `scenario` rolls `passes` times under force control over an
   # elastic-perfectly plastic block at Hertz p0 = ratio x k (k = sigma_Y / sqrt(3)) for each of
   # `load_ratios`, on `elements` per Hertz half width a with steps of `step_fraction` a, over a
@@ -98,6 +98,11 @@ studies:
     lead_in_half_widths: 10
     track_half_widths: 20
     bin_fraction: 0.1
+    # Tractive rolling at Q / P = 0.5 (Johnson's map: the surface limit 1 / 0.5 = 2.0 k), held in
+    # partial slip with friction 0.6, three passes on a coarser mesh (with friction every Newton
+    # iteration factorises).
+    traction: {friction: 0.6, traction_ratio: 0.5, load_ratios: [1.8, 2.4], passes: 3, elements: 4,
+               step_fraction: 0.5, lead_in_half_widths: 4, track_half_widths: 8}
   # The rough ball's Tamaas loop at each number of grid points per asperity pitch.
   rough_grid_study:
     scenario: ch5_rough_artificial
@@ -141,6 +146,8 @@ studies_quick:
     lead_in_half_widths: 4
     track_half_widths: 8
     bin_fraction: 0.1
+    traction: {friction: 0.6, traction_ratio: 0.5, load_ratios: [2.4], passes: 2, elements: 3, step_fraction: 0.5,
+               lead_in_half_widths: 2, track_half_widths: 4}
   solve_scaling:
     elastic (ch3_hertz_line):
       scenario: ch3_hertz_line

@@ -343,9 +343,13 @@ def steadiness_force_of(wc):
 
 
 def shakedown_rows(wc, kind):
-    """The per-pass rows (kind "row") or depth profiles of every load of the shakedown study."""
-    ratios = study_settings(wc, "rolling_shakedown")["load_ratios"]
-    return [f"{RESULTS}/{wc.study_set}/work/rolling_shakedown/p0_{ratio:g}k_{kind}.csv" for ratio in ratios]
+    """The per-pass rows (kind "row") or depth profiles of every load of the shakedown study,
+    frictionless and, where the study has them, tractive (p0_<ratio>k_traction)."""
+    settings = study_settings(wc, "rolling_shakedown")
+    folder = f"{RESULTS}/{wc.study_set}/work/rolling_shakedown"
+    runs = [f"{folder}/p0_{ratio:g}k_{kind}.csv" for ratio in settings["load_ratios"]]
+    traction = settings.get("traction", {})
+    return runs + [f"{folder}/p0_{ratio:g}k_traction_{kind}.csv" for ratio in traction.get("load_ratios", [])]
 
 
 def friction_summaries():

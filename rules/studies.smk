@@ -167,15 +167,30 @@ rule rolling_shakedown_row:
         row=f"{RESULTS}/{{study_set}}/work/rolling_shakedown/p0_{{ratio}}k_row.csv",
         profile=f"{RESULTS}/{{study_set}}/work/rolling_shakedown/p0_{{ratio}}k_profile.csv",
         run=directory(f"{RESULTS}/{{study_set}}/work/rolling_shakedown/p0_{{ratio}}k"),
+    wildcard_constraints:
+        ratio=r"[0-9.]+",
     params:
         study=lambda wc: study_settings(wc, "rolling_shakedown"),
         ratio=lambda wc: float(wc.ratio),
+        traction=False,
     threads: 1
     resources:
         mem_mb=4000,
         runtime=60,
     script:
         "../scripts/studies/rolling_shakedown.py"
+
+
+# The study's tractive runs: its traction block's friction, tangential force and mesh.
+use rule rolling_shakedown_row as rolling_shakedown_traction_row with:
+    output:
+        row=f"{RESULTS}/{{study_set}}/work/rolling_shakedown/p0_{{ratio}}k_traction_row.csv",
+        profile=f"{RESULTS}/{{study_set}}/work/rolling_shakedown/p0_{{ratio}}k_traction_profile.csv",
+        run=directory(f"{RESULTS}/{{study_set}}/work/rolling_shakedown/p0_{{ratio}}k_traction"),
+    params:
+        study=lambda wc: study_settings(wc, "rolling_shakedown"),
+        ratio=lambda wc: float(wc.ratio),
+        traction=True,
 
 
 rule rolling_shakedown:

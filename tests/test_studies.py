@@ -15,7 +15,7 @@ from conftest import ROOT, WORKFLOW_CORES
 STUDY_RULES = {"solve_scaling", "rolling_steps", "rolling_step_row", "rolling_step_study", "rolling_track_row",
                "rolling_track_study", "rough_grid_study", "rolling_3d_steps", "ehl_check",
                "lubrication_sensitivity", "rolling_steadiness_row", "rolling_steadiness", "rolling_shakedown_row",
-               "rolling_shakedown"}
+               "rolling_shakedown_traction_row", "rolling_shakedown"}
 #: The files of benchmarks/ that the studies produce (the others: whole-run timings).
 PUBLISHED = {"solve_scaling.csv", "solve_scaling.png", "rolling_steps.csv", "rolling_step_study.csv",
              "rolling_step_study_rough2d.csv", "rolling_step_study_rough3d.csv", "rolling_step_study_jamari.csv",
@@ -61,6 +61,8 @@ def test_studies_targets_plan_every_study(dry_run):
     assert jobs["rolling_steadiness_row"] == sum(len(studies["rolling_steadiness"]["runs"]) for studies in sets.values())
     assert jobs["rolling_shakedown_row"] == sum(len(studies["rolling_shakedown"]["load_ratios"])
                                                 for studies in sets.values())
+    assert jobs["rolling_shakedown_traction_row"] == sum(len(studies["rolling_shakedown"]["traction"]["load_ratios"])
+                                                         for studies in sets.values())
 
 
 def test_publish_copies_the_cited_tables_only(dry_run):
@@ -113,10 +115,17 @@ def test_quick_shakedown_study_shakes_down_below_johnsons_limit_and_ratchets_abo
     p0 = 3.5 k the plastic shear profile stops changing (Bhargava, Hahn & Rubin 1985 saw
     shakedown there; Johnson's limit is 4 k); at 5.0 k every pass changes it (their steady
     ratchet), most around z = 0.5 a where Hertz' |tau_xz| peaks, and the surface moves
-    against the load's travel over the body: forward flow in the sense of Merwin & Johnson."""
+    against the load's travel over the body: forward flow in the sense of Merwin & Johnson.
+    With the traction Q/P = 0.5 held (friction 0.6) p0 = 2.4 k lies above Johnson's surface
+    limit k/mu = 2.0 k: the second pass changes the profile by over 30 % of the first, most
+    at the surface (surface ratcheting)."""
     table = tmp_path / "studies_quick" / "rolling_shakedown.csv"
     snakemake(tmp_path, str(table))
     found = pd.read_csv(table)
+    tractive = found[found["traction_coefficient"] > 0]
+    assert list(tractive["expected"]) == list(tractive["found"]) == ["ratchet", "ratchet"]
+    assert tractive["change_to_previous_pass"].iloc[-1] > 0.3
+    found = found[found["traction_coefficient"] == 0]
     last = found[found["pass"] == 3].set_index("p0_to_k")
     assert list(last["expected"]) == list(last["found"]) == ["shakedown", "ratchet"]
     assert last.loc[3.5, "change_to_first_pass"] < 1e-3 and last.loc[5.0, "change_to_first_pass"] > 0.2
@@ -125,6 +134,9 @@ def test_quick_shakedown_study_shakes_down_below_johnsons_limit_and_ratchets_abo
     shear = profiles[profiles["p0_to_k"] == 5.0].pivot(index="depth_to_a", columns="pass",
                                                         values="plastic_shear_strain")
     assert (shear[3] - shear[2]).abs().idxmax() == pytest.approx(0.5, abs=0.2)
+    surface = profiles[profiles["traction_coefficient"] > 0].pivot(index="depth_to_a", columns="pass",
+                                                                   values="plastic_shear_strain")
+    assert (surface[2] - surface[1]).abs().idxmax() < 0.2
     assert (tmp_path / "studies_quick" / "rolling_shakedown.png").stat().st_size > 0
 
 

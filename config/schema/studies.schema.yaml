@@ -119,6 +119,21 @@ $defs:
           lead_in_half_widths: {type: number, minimum: 0, description: "the lead-in before the track [a]"}
           track_half_widths: {type: number, exclusiveMinimum: 0, description: "the track [a]"}
           bin_fraction: {type: number, exclusiveMinimum: 0, description: "depth bins of the profiles [a]"}
+          traction:
+            type: object
+            description: "tractive runs beside the frictionless ones, each key as above for them"
+            required: [friction, traction_ratio, load_ratios, passes, elements, step_fraction, lead_in_half_widths,
+                       track_half_widths]
+            additionalProperties: false
+            properties:
+              friction: {type: number, exclusiveMinimum: 0, description: the Coulomb coefficient}
+              traction_ratio: {type: number, exclusiveMinimum: 0, description: "the tangential force held, Q / P"}
+              load_ratios: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}}
+              passes: {type: integer, minimum: 2}
+              elements: {type: number, exclusiveMinimum: 0}
+              step_fraction: {type: number, exclusiveMinimum: 0}
+              lead_in_half_widths: {type: number, minimum: 0}
+              track_half_widths: {type: number, exclusiveMinimum: 0}
       rough_grid_study:
         type: object
         required: [scenario, points_per_pitch]

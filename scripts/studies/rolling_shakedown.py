@@ -1,5 +1,5 @@
-"""Snakemake jobs of the shakedown study: shakedown and ratcheting of frictionless line rolling
-on an elastic-perfectly plastic half plane, against the literature.
+"""Snakemake jobs of the shakedown study: shakedown and ratcheting of line rolling on an
+elastic-perfectly plastic half plane, frictionless and tractive, against the literature.
 
 A rigid cylinder (ch3_rolling_smooth's radius and block depth) rolls under force control
 `passes` times over a block of the study's `material` (no hardening), at a Hertz peak
@@ -21,6 +21,10 @@ Per pass (from the lift-off field, over the middle half of the track, in depth b
 `bin_fraction` a): the plastic shear strain gamma^p = 2 eps_xy^p and its largest depth
 mean with its depth z/a, that peak's increment over the pass, the largest increment of the
 accumulated plastic strain (rolling.collect), the plastic depth, and the residual sigma_xx.
+The tractive runs (the study's `traction` block; rule rolling_shakedown_traction_row) hold a
+tangential force Q = traction_ratio x P with Coulomb `friction` on every rolling step
+(tractive rolling, docs/method.md), on the block's own mesh and track; Johnson's map puts
+their limit at p0 = k / (Q/P) where the surface yields first (runin.shakedown.limit).
 This job (rule rolling_shakedown_row) rolls one ratio; rule rolling_shakedown
 (rolling_shakedown_report.py) gathers the ratios. The verdict per pass: runin.shakedown.
 Units: mm, N/mm, MPa; depths in a.
@@ -44,10 +48,13 @@ from runin.units import to_solver
 PROFILE_DEPTH = 2.0
 
 
-def run_case(settings: dict, ratio: float) -> tuple[dict, dict, dict]:
-    """(case, derived, hertz) of the run at p0 = ratio k: the force [N/mm] and the Hertz half
-    width a [mm] and peak pressure [MPa] it gives."""
+def run_case(settings: dict, ratio: float, traction: bool = False) -> tuple[dict, dict, dict]:
+    """(case, derived, hertz) of the run at p0 = ratio k, frictionless or with the study's
+    traction block: the force [N/mm] and the Hertz half width a [mm] and peak pressure [MPa]
+    it gives."""
     material = settings["material"]
+    tractive = settings["traction"] if traction else {}
+    settings = {**settings, **tractive}
     if material.get("hardening", "none") != "none":
         raise ValueError(f"rolling_shakedown: expected an elastic-perfectly plastic material, got hardening "
                          f"{material['hardening']!r}")
@@ -60,10 +67,11 @@ def run_case(settings: dict, ratio: float) -> tuple[dict, dict, dict]:
     a = hertz.half_width
     motion = {"rolling_distance": f"{settings['track_half_widths'] * a} mm",
               "lead_in_distance": f"{settings['lead_in_half_widths'] * a} mm"}
-    case, derived = scenario_case(settings["scenario"], {"normal_force": f"{force} N/mm"}, "full",
-                                  material=material, motion=motion, passes=settings["passes"],
-                                  mesh={"contact_size": f"{a / settings['elements']} mm", "grading": 0.2},
-                                  solver={"tolerance": 1.0e-6})
+    load = {"normal_force": f"{force} N/mm", **({"traction_ratio": tractive["traction_ratio"]} if traction else {})}
+    friction = {"friction": tractive["friction"]} if traction else {}
+    case, derived = scenario_case(settings["scenario"], load, "full", material=material, motion=motion,
+                                  passes=settings["passes"], solver={"tolerance": 1.0e-6}, **friction,
+                                  mesh={"contact_size": f"{a / settings['elements']} mm", "grading": 0.2})
     case["solver"]["rolling_step_fraction"] = settings["step_fraction"] * a / derived["contact_size_estimate"]
     return case, derived, {"force_N_per_mm": force, "half_width_mm": a, "p0_MPa": hertz.max_pressure}
 
@@ -96,9 +104,11 @@ def surface_shift(folder: Path, steps: list[int], window: tuple[float, float]) -
     return shifts
 
 
-def roll(settings: dict, ratio: float, folder: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """Roll the run at p0 = ratio k in `folder`: its rows (one per pass) and depth profiles."""
-    case, derived, hertz = run_case(settings, ratio)
+def roll(settings: dict, ratio: float, folder: Path, traction: bool = False) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Roll the run at p0 = ratio k in `folder` (with the study's traction block where
+    `traction`): its rows (one per pass) and depth profiles."""
+    case, derived, hertz = run_case(settings, ratio, traction)
+    coefficient = settings["traction"]["traction_ratio"] if traction else 0.0
     start = time.perf_counter()
     rolling.solve(case, derived, folder, folder / "freefem.log")
     wall = time.perf_counter() - start
@@ -115,19 +125,22 @@ def roll(settings: dict, ratio: float, folder: Path) -> tuple[pd.DataFrame, pd.D
     residual_at_half = [float(np.interp(0.5, profile["depth_to_a"], profile["sigma_xx_MPa"])) / p0
                         for profile in profiles]
     table = pd.DataFrame({
-        "p0_to_k": ratio, "pass": [record["pass"] for record in metrics["passes"]], **hertz,
+        "p0_to_k": ratio, "traction_coefficient": coefficient, "friction": case.get("friction", 0.0),
+        "pass": [record["pass"] for record in metrics["passes"]], **hertz,
         "shear_profile_change_rms": changes, "change_to_first_pass": changes / changes[0],
         "change_to_previous_pass": changes / np.append(np.nan, changes[:-1]),
         "surface_shift_um": surface_shift(folder, lift_offs, window),
         "plastic_depth_um": [record["plastic_depth_um"] for record in metrics["passes"]],
         "residual_sigma_xx_at_half_a_to_p0": residual_at_half,
         "melan_sigma_xx_at_half_a_to_p0": analytic.melan_line_residual(0.5)[0],
-        "expected": expected(ratio), "found": verdict(list(changes)), "dofs": metrics["dofs"], "wall_s": wall})
-    return table, pd.concat([profile.assign(p0_to_k=ratio, **{"pass": n + 1}) for n, profile in enumerate(profiles)],
-                            ignore_index=True)
+        "expected": expected(ratio, coefficient), "found": verdict(list(changes)), "dofs": metrics["dofs"],
+        "wall_s": wall})
+    return table, pd.concat([profile.assign(p0_to_k=ratio, traction_coefficient=coefficient, **{"pass": n + 1})
+                             for n, profile in enumerate(profiles)], ignore_index=True)
 
 
 if __name__ == "__main__":  # the Snakemake job
-    found, along = roll(dict(snakemake.params.study), float(snakemake.params.ratio), Path(snakemake.output.run))
+    found, along = roll(dict(snakemake.params.study), float(snakemake.params.ratio), Path(snakemake.output.run),
+                        bool(snakemake.params.traction))
     found.to_csv(snakemake.output.row, index=False)
     along.to_csv(snakemake.output.profile, index=False, float_format="%.6g")
