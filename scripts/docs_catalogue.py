@@ -97,7 +97,7 @@ BENCHMARKS = {
                                     "2) and the distance of the two shares from the thesis' (0.10, 0.20), with the "
                                     "figure of case 2's share against case 1's",
                                     STUDIES.format("lubrication_sensitivity")),
-    "rolling_shakedown.csv": ("Validation studies", "Shakedown and ratcheting of frictionless line rolling",
+    "rolling_shakedown.csv": ("Validation studies", "Shakedown and ratcheting of line rolling",
                               "a rigid cylinder rolls five times under force control over an elastic-perfectly "
                               "plastic block at Hertz p0 = 3.5, 4.0, 4.35 and 5.0 k (k = sigma_Y / sqrt(3); 8 "
                               "elements per a, steps of a/8): per pass the rms change of the plastic shear profile "
@@ -105,7 +105,9 @@ BENCHMARKS = {
                               "the surface's shift along x (forward flow), the residual sigma_xx at z = 0.5 a beside "
                               "Melan's best, and the verdict (shakedown: the last pass under 10 % of pass 1; "
                               "ratchet: at least 30 % of the pass before) beside the literature's (Johnson's limit "
-                              "4 k; Bhargava, Hahn & Rubin 1985; docs/method.md: Shakedown)",
+                              "4 k; Bhargava, Hahn & Rubin 1985; docs/method.md: Shakedown); and three passes of "
+                              "tractive rolling at Q/P = 0.5 (friction 0.6, 4 elements per a, steps of a/2) at 1.8 "
+                              "and 2.4 k against Johnson's surface limit k/mu = 2.0 k",
                               STUDIES.format("rolling_shakedown")),
     "rolling_shakedown_profiles.csv": ("Validation studies", "Plastic shear strain and residual sigma_xx against depth",
                                        "the depth profiles of the shakedown study per load and pass, summarised: the "
