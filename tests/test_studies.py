@@ -163,6 +163,8 @@ def test_no_run_of_a_study_draws_a_figure():
     rolls no run again (runin.code_deps)."""
     from runin.code_deps import code_of
     rules = re.findall(r"^rule (\w+_row):\n(?:.*\n)*?    script:\n\s+\"\.\./(\S+)\"", (ROOT / "rules" / "studies.smk").read_text(), re.M)
-    assert {rule for rule, _ in rules} == {rule for rule in STUDY_RULES if rule.endswith("_row")}
+    text = (ROOT / "rules" / "studies.smk").read_text()
+    derived = set(re.findall(r"^use rule \w+_row as (\w+_row) with:", text, re.M))  # the script of the rule they use
+    assert {rule for rule, _ in rules} == {rule for rule in STUDY_RULES if rule.endswith("_row")} - derived
     for rule, script in rules:
         assert not [path for path in code_of(script) if path.endswith("/runin/plotting.py")], rule
