@@ -82,13 +82,13 @@ def tractive_run(folder: Path, load: dict, motion: dict):
 def test_a_rolling_scenario_holds_its_traction_at_carters_creep(tmp_path):
     """TRACTIVE at traction ratio 0.3 through the model's own program and history: every
     rolling step holds Q, the creep ratio of the track's middle half is Carter's within 5 %,
-    and the lift-off leaves no traction."""
+    the lift-off leaves no traction, and no sticking node carries more than mu p."""
     _, derived, history, m = tractive_run(tmp_path, {"traction_ratio": 0.3}, {})
     rolled = history[history["creep_ratio"].notna()]
     assert len(rolled) == 24 and (rolled["tangential_force_N_per_mm"] - 30.0).abs().max() <= 1e-9 * 50.0
     b = derived["hertz_half_width"]
     assert m["creep_ratio"] == pytest.approx(0.5 * b / 5.0 * (1.0 - math.sqrt(1.0 - 0.6)), rel=0.05)
-    assert history["tangential_force_N_per_mm"].iloc[-1] == 0.0 and (history["stick_dofs"] >= 0).all()
+    assert history["tangential_force_N_per_mm"].iloc[-1] == 0.0 and (history["friction_violation"] <= 1e-9).all()
 
 
 @pytest.mark.slow

@@ -245,13 +245,14 @@ def collect(case: dict, derived: dict, run_dir: Path) -> tuple[pd.DataFrame, pd.
 
 def tractive_columns(steps: pd.DataFrame) -> pd.DataFrame:
     """Tractive rolling's per-step columns (steps.tsv): the tangential force on the body
-    [N/mm], the sticking contact DOFs, and the creep ratio 1 + turn / dx of each rolling step
-    (dx its move, turn the cylinder's; NaN where the cylinder does not move)."""
+    [N/mm], the sticking contact DOFs, the largest violation of |q| <= mu p at a sticking node
+    (relative to mu p_max), and the creep ratio 1 + turn / dx of each rolling step (dx its
+    move, turn the cylinder's; NaN where the cylinder does not move)."""
     move = steps["counterface_x_mm"].diff()
     rolling = (steps["cycle"].diff() == 0) & (move.abs() > 0.0)
     creep = 1.0 + steps["turn_mm"] / move.where(rolling, 1.0)
     return pd.DataFrame({"tangential_force_N_per_mm": steps["tangential_force"], "stick_dofs": steps["stick_dofs"],
-                         "creep_ratio": creep.where(rolling)})
+                         "friction_violation": steps["friction_violation"], "creep_ratio": creep.where(rolling)})
 
 
 def tractive_metrics(case: dict, derived: dict, history: pd.DataFrame) -> dict:
@@ -282,7 +283,7 @@ def step_history(case: dict, derived: dict, steps: pd.DataFrame) -> pd.DataFrame
     first.update(step=0, **{"pass": 0, "loaded": False, "counterface_x_mm": float(steps["counterface_x_mm"].iloc[0])})
     if coulomb_friction(case):  # tractive rolling
         history = history.join(tractive_columns(steps))
-        first.update(tangential_force_N_per_mm=0.0, stick_dofs=0, creep_ratio=math.nan)
+        first.update(tangential_force_N_per_mm=0.0, stick_dofs=0, friction_violation=0.0, creep_ratio=math.nan)
     history = pd.concat([pd.DataFrame([first]), history], ignore_index=True)
     if is_worn(case):  # rolling with slip: the rolled and slid distances, the time, the wear
         distance = np.cumsum(np.abs(np.diff(steps["counterface_x_mm"], prepend=steps["counterface_x_mm"].iloc[0]))
