@@ -148,31 +148,48 @@ def unloaded_stick_zone(workdir: Path, run: pd.DataFrame, a: float) -> dict:
                       "Mindlin-Deresiewicz: c'/a = sqrt(1 - (Q* - Q)/(2 mu P))", CATTANEO_UNLOADED_TOLERANCE)
 
 
+def friction_run(workdir: Path, a: float, zone: tuple[float, float], elements_per_a: int, steps: list,
+                 cfX: float = 0.0) -> pd.DataFrame:
+    """steps.tsv of the friction checks' run in `workdir`: the rigid cylinder (CATTANEO_R) on the
+    block 40 a wide and 20 a deep of CATTANEO_E, CATTANEO_NU, its fine zone `zone` [mm] along
+    the top, 0.3 a deep, at a / elements_per_a, through the load program `steps`, Coulomb
+    friction CATTANEO_MU with stick and slip, the counterface starting at cfX [mm]."""
+    from . import freefem
+    from .meshing import BodyMeshSpec, build_body_mesh
+    from .solver_io import ContactOptions, Counterface, Mirror, write_program
+
+    workdir.mkdir(parents=True, exist_ok=True)
+    build_body_mesh(workdir / "mesh.msh", BodyMeshSpec(x_min=-20 * a, x_max=20 * a, depth=20 * a, zone=zone,
+                                                       h_contact=a / elements_per_a, h_far=4 * a, zone_depth=0.3 * a))
+    write_program(steps, workdir / "program.txt")
+    freefem.run("contact2d.edp", ContactOptions(mesh=workdir / "mesh.msh", program=workdir / "program.txt",
+                                                out=workdir, E=CATTANEO_E, nu=CATTANEO_NU, mirror=Mirror.NONE,
+                                                cf=Counterface.CIRCLE, cfR=CATTANEO_R, cfX=cfX, mu=CATTANEO_MU,
+                                                coulomb=True, vtk=False), workdir / "freefem.log")
+    return pd.read_csv(workdir / "steps.tsv", sep="\t")
+
+
+def normal_load(a: float, x: float = 0.0) -> list:
+    """The friction checks' normal load: CATTANEO_P in CATTANEO_LOAD_STEPS force-controlled
+    steps, the counterface at x [mm] (a: the Hertz half width, the first overlap's scale)."""
+    from .solver_io import Control, Step
+
+    return [Step(Control.FORCE, CATTANEO_P * k / CATTANEO_LOAD_STEPS, a**2 / (2.0 * CATTANEO_R), False, 1, x)
+            for k in range(1, CATTANEO_LOAD_STEPS + 1)]
+
+
 def cattaneo(workdir: Path, elements_per_a: int = 40) -> list[dict]:
     """Cattaneo (1938; Johnson, Contact Mechanics, 1985, section 7.1) partial slip of a
     cylinder under a normal force P then a tangential force Q < mu P: the stick zone is
     centred with half width c = a sqrt(1 - Q / (mu P)); at Q = mu P the whole contact
     slides. Q is the FE's (the tangential nodal forces of the contact), a the Hertz half
     width sqrt(4 P R / (pi E*)) (eq. 4.43)."""
-    from . import freefem
-    from .meshing import BodyMeshSpec, build_body_mesh
-    from .solver_io import ContactOptions, Control, Counterface, Mirror, Step, write_program
+    from .solver_io import Control, Step
 
-    E, nu, R, P, mu = CATTANEO_E, CATTANEO_NU, CATTANEO_R, CATTANEO_P, CATTANEO_MU
+    P, mu = CATTANEO_P, CATTANEO_MU
     a = cylinder_half_width(P)
-    workdir.mkdir(parents=True, exist_ok=True)
-    build_body_mesh(workdir / "mesh.msh", BodyMeshSpec(x_min=-20 * a, x_max=20 * a, depth=20 * a,
-                                                       zone=(-1.3 * a, 1.3 * a), h_contact=a / elements_per_a,
-                                                       h_far=4 * a, zone_depth=0.3 * a))
-    guess = a**2 / (2.0 * R)
-    steps = [Step(Control.FORCE, P * k / CATTANEO_LOAD_STEPS, guess, False, 1)
-             for k in range(1, CATTANEO_LOAD_STEPS + 1)]
-    steps += [Step(Control.FORCE, P, guess, False, 1, s) for s in CATTANEO_SHIFTS]
-    write_program(steps, workdir / "program.txt")
-    freefem.run("contact2d.edp", ContactOptions(mesh=workdir / "mesh.msh", program=workdir / "program.txt",
-                                                out=workdir, E=E, nu=nu, mirror=Mirror.NONE, cf=Counterface.CIRCLE,
-                                                cfR=R, mu=mu, coulomb=True, vtk=False), workdir / "freefem.log")
-    run = pd.read_csv(workdir / "steps.tsv", sep="\t")
+    steps = normal_load(a) + [Step(Control.FORCE, P, a**2 / (2.0 * CATTANEO_R), False, 1, s) for s in CATTANEO_SHIFTS]
+    run = friction_run(workdir, a, (-1.3 * a, 1.3 * a), elements_per_a, steps)
     name, rows = "Cattaneo partial slip", []
     for shift in CATTANEO_ROWS:
         ratio, c = stick_zone_at(workdir, run, shift, a)
@@ -187,8 +204,9 @@ def cattaneo(workdir: Path, elements_per_a: int = 40) -> list[dict]:
 
 
 #: Carter's case: the cylinder, block and friction of Cattaneo's, pressed by P, then the
-#: tangential force Q = ratio mu P applied by turning the cylinder in place, in steps of
-#: CARTER_RAMP mu P at most (Cattaneo's stick zone), then rolled along +x at that Q (Control.TANGENTIAL_FORCE_ROLLING: the approach held,
+#: tangential force Q = ratio mu P applied by turning the cylinder in place, in the ramp of a
+#: tractive rolling scenario (runin.models.rolling.solve.traction_ramp_steps: Cattaneo's stick
+#: zone), then rolled along +x at that Q (Control.TANGENTIAL_FORCE_ROLLING: the approach held,
 #: the turn of its surface the unknown, so that the creep ratio is 1 + turn / dx) from
 #: CARTER_TRACK / 2 contact half widths a before the block's middle to as far past it in steps
 #: of a / CARTER_STEPS_PER_A, by when the stick zone has moved to the leading edge and the
@@ -196,16 +214,17 @@ def cattaneo(workdir: Path, elements_per_a: int = 40) -> list[dict]:
 CARTER_TRACTION_RATIOS = (0.3, 0.7)
 CARTER_TRACK = 4.0
 CARTER_STEPS_PER_A = 10
-CARTER_RAMP = 0.1
 #: Its mesh: Cattaneo's block and zone depth, the zone along the whole track; 20 elements per
 #: a (node spacing a/40): a rolling step moves the contact by four nodes.
 CARTER_ELEMENTS_PER_A = 20
 
 
 def cylinder_half_width(P: float) -> float:
-    """Hertz's half width a = sqrt(4 P R / (pi E*)) [mm] of the checks' cylinder under P [N/mm]
-    (Johnson 1985, eq. 4.43; E* = E / (1 - nu^2), the counterface rigid)."""
-    return math.sqrt(4.0 * P * CATTANEO_R * (1.0 - CATTANEO_NU**2) / (math.pi * CATTANEO_E))
+    """Hertz's half width a [mm] of the checks' cylinder under P [N/mm] on their block, the
+    counterface rigid (runin.analytic.hertz_line)."""
+    from .analytic import contact_modulus, hertz_line
+
+    return hertz_line(P, CATTANEO_R, contact_modulus(CATTANEO_E, CATTANEO_NU), CATTANEO_NU).half_width
 
 
 def carter_creep(ratio: float, a: float) -> float:
@@ -219,34 +238,21 @@ def carter_run(workdir: Path, ratio: float, elements_per_a: int) -> dict:
     """Carter's rolling at Q / (mu P) = `ratio`; at its last step: the normal force P [N/mm],
     ratio (the FE's Q / (mu P)), creep (ratio), half (the sticking nodes' half width / a) and
     leading (their leading end less the counterface's position, / a); a: Hertz's half width."""
-    from . import freefem
     from .histories import stick_half_width
-    from .meshing import BodyMeshSpec, build_body_mesh
-    from .solver_io import ContactOptions, Control, Counterface, Mirror, Step, write_program
+    from .models.rolling.solve import traction_ramp_steps
+    from .solver_io import Control, Step
 
-    E, nu, R, P, mu = CATTANEO_E, CATTANEO_NU, CATTANEO_R, CATTANEO_P, CATTANEO_MU
-    a = cylinder_half_width(P)
+    a = cylinder_half_width(CATTANEO_P)
     start, dx = -0.5 * CARTER_TRACK * a, a / CARTER_STEPS_PER_A
-    workdir.mkdir(parents=True, exist_ok=True)
-    build_body_mesh(workdir / "mesh.msh", BodyMeshSpec(
-        x_min=-20 * a, x_max=20 * a, depth=20 * a, zone=(start - 1.3 * a, -start + 1.3 * a),
-        h_contact=a / elements_per_a, h_far=4 * a, zone_depth=0.3 * a))
-    guess, Q = a**2 / (2.0 * R), ratio * mu * P
-    steps = [Step(Control.FORCE, P * k / CATTANEO_LOAD_STEPS, guess, False, 1, start)
-             for k in range(1, CATTANEO_LOAD_STEPS + 1)]
-    ramp = math.ceil(ratio / CARTER_RAMP - 1e-9)
+    guess, Q, ramp = a**2 / (2.0 * CATTANEO_R), ratio * CATTANEO_MU * CATTANEO_P, traction_ramp_steps(ratio)
+    steps = normal_load(a, start)
     steps += [Step(Control.TANGENTIAL_FORCE_ROLLING, Q * k / ramp, guess, False, 1, start) for k in range(1, ramp + 1)]
     steps += [Step(Control.TANGENTIAL_FORCE_ROLLING, Q, guess, False, 1, start + k * dx)
               for k in range(1, round(CARTER_TRACK * CARTER_STEPS_PER_A) + 1)]
-    write_program(steps, workdir / "program.txt")
-    freefem.run("contact2d.edp", ContactOptions(mesh=workdir / "mesh.msh", program=workdir / "program.txt",
-                                                out=workdir, E=E, nu=nu, mirror=Mirror.NONE, cf=Counterface.CIRCLE,
-                                                cfR=R, cfX=start, mu=mu, coulomb=True, vtk=False),
-                workdir / "freefem.log")
-    last = pd.read_csv(workdir / "steps.tsv", sep="\t").iloc[-1]
+    last = friction_run(workdir, a, (start - 1.3 * a, -start + 1.3 * a), elements_per_a, steps, cfX=start).iloc[-1]
     surface = pd.read_csv(workdir / f"surface_{len(steps):04d}.txt", sep=r"\s+")
     stick, half = surface.loc[surface["stick"] > 0.5, "x_mm"], stick_half_width(surface)
-    return {"P": float(last["force"]), "ratio": float(last["tangential_force"]) / (mu * float(last["force"])),
+    return {"P": float(last["force"]), "ratio": float(last["tangential_force"]) / (CATTANEO_MU * float(last["force"])),
             "creep": 1.0 + float(last["turn_mm"]) / dx, "half": half / a,
             "leading": (0.5 * (stick.min() + stick.max()) + half - float(last["counterface_x_mm"])) / a}
 

@@ -67,8 +67,9 @@ def run_case(settings: dict, ratio: float, traction: bool = False) -> tuple[dict
     a = hertz.half_width
     motion = {"rolling_distance": f"{settings['track_half_widths'] * a} mm",
               "lead_in_distance": f"{settings['lead_in_half_widths'] * a} mm"}
-    load = {"normal_force": f"{force} N/mm", **({"traction_ratio": tractive["traction_ratio"]} if traction else {})}
-    friction = {"friction": tractive["friction"]} if traction else {}
+    load, friction = {"normal_force": f"{force} N/mm"}, {}
+    if traction:
+        load["traction_ratio"], friction["friction"] = tractive["traction_ratio"], tractive["friction"]
     case, derived = scenario_case(settings["scenario"], load, "full", material=material, motion=motion,
                                   passes=settings["passes"], solver={"tolerance": 1.0e-6}, **friction,
                                   mesh={"contact_size": f"{a / settings['elements']} mm", "grading": 0.2})
@@ -108,7 +109,7 @@ def roll(settings: dict, ratio: float, folder: Path, traction: bool = False) -> 
     """Roll the run at p0 = ratio k in `folder` (with the study's traction block where
     `traction`): its rows (one per pass) and depth profiles."""
     case, derived, hertz = run_case(settings, ratio, traction)
-    coefficient = settings["traction"]["traction_ratio"] if traction else 0.0
+    coefficient = case["load"].get("traction_ratio", 0.0)
     start = time.perf_counter()
     rolling.solve(case, derived, folder, folder / "freefem.log")
     wall = time.perf_counter() - start

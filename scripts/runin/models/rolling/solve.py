@@ -77,16 +77,22 @@ def shown_passes(passes: int) -> list[int]:
 TRACTION_RAMP = 0.1
 
 
+def traction_ramp_steps(share: float) -> int:
+    """The steps that ramp a tangential force of `share` x friction x the normal force in
+    steps of at most TRACTION_RAMP of it (at least one)."""
+    return max(1, math.ceil(share / TRACTION_RAMP - 1e-9))
+
+
 def traction_steps(case: dict, derived: dict) -> int:
     """The steps of the tangential force's ramp at the start of each pass (0 frictionless or at
-    a prescribed creep ratio), in
-    shares of friction x the normal force, or under interference control x the force of its
-    estimated half width b, pi E* b^2 / (4 R) (Hertz, Johnson 1985 eq. 4.43)."""
+    a prescribed creep ratio): traction_ramp_steps of friction x the normal force, or under
+    interference control x the force of its estimated half width b, pi E* b^2 / (4 R) (Hertz,
+    Johnson 1985 eq. 4.43)."""
     if not coulomb_friction(case) or "creep_ratio" in case["motion"]:
         return 0
     b, R = derived["contact_size_estimate"], case["geometry"]["radius"]
     normal = case["load"].get("normal_force", math.pi * derived["contact_modulus"] * b**2 / (4.0 * R))
-    return max(1, math.ceil(derived["tangential_force"] / (TRACTION_RAMP * case["friction"] * normal) - 1e-9))
+    return traction_ramp_steps(derived["tangential_force"] / (case["friction"] * normal))
 
 
 def program(case: dict, derived: dict) -> list[Step]:
@@ -106,17 +112,17 @@ def program(case: dict, derived: dict) -> list[Step]:
     x0, x1 = rolled_from(case, derived), track(case, derived)[1]
     positions, middle = rolled_positions(case, derived)
     steps, shown, ramp = [], shown_passes(load["passes"]), traction_steps(case, derived)
-    rolling, target, creep = code, peak, case["motion"].get("creep_ratio", 1.0)
+    rolling, target = code, peak
     if ramp:
         rolling = Control.TANGENTIAL_FORCE_ROLLING_AT_FORCE if control == "force" else Control.TANGENTIAL_FORCE_ROLLING
         target = derived["tangential_force"]
+    turns = -(1.0 - case["motion"].get("creep_ratio", 1.0)) * np.diff(positions, prepend=x0)  # the same every pass
     for cycle in range(1, load["passes"] + 1):
         save = cycle in shown
         steps += [Step(code, peak * k / n_load, guess, False, cycle, x0) for k in range(1, n_load + 1)]
         steps += [Step(rolling, target * k / ramp, guess, False, cycle, x0) for k in range(1, ramp + 1)]
-        moves = np.diff(positions, prepend=x0)
-        steps += [Step(rolling, target, guess, save and i == middle, cycle, float(x), -(1.0 - creep) * float(dx))
-                  for i, (x, dx) in enumerate(zip(positions, moves))]
+        steps += [Step(rolling, target, guess, save and i == middle, cycle, float(x), float(turn))
+                  for i, (x, turn) in enumerate(zip(positions, turns))]
         steps.append(Step(Control.LIFT_OFF, 0.0, 0.0, save, cycle, x1))
     return steps
 
