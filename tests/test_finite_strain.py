@@ -29,18 +29,22 @@ def test_uniaxial_compression_meets_its_closed_forms(tmp_path):
     assert abs(perfect["error"]) <= 1e-6 and perfect["kind"] == "validation"
     hardened = rows["hardened stress at half height, extrapolated (MPa)"]
     assert abs(hardened["error"]) <= 1e-4 and hardened["kind"] == "validation"
+    cube = rows["perfectly plastic 3D F / A at half height (MPa)"]
+    assert abs(cube["error"]) <= 1e-6 and cube["kind"] == "validation"
+    hardened = rows["hardened stress at half height, extrapolated, cube (3D) (MPa)"]
+    assert abs(hardened["error"]) <= 1e-4 and hardened["kind"] == "validation"
     order = rows["error at 80 steps / error at 40 steps"]
     assert order["pipeline"] == pytest.approx(0.5, abs=0.0025)  # first order in the step
     assert all(row["pass"] for row in rows.values())
 
 
-def test_small_strain_is_the_default_and_finite_strain_is_static_2d_only():
+def test_small_strain_is_the_default_and_finite_strain_is_static_only():
     case, _ = resolve("hertz", _scenario("ch3_hertz_line"))
     assert case["kinematics"] == "small_strain"
-    case, _ = resolve("finite", _scenario("val_finite_strain", kinematics="finite_strain"))
-    assert case["kinematics"] == "finite_strain"
-    for name, changes in (("val_finite_strain", {"dimension": "3d"}), ("ch3_rolling_smooth", {}),
-                          ("ch4_giwm_aisi52100", {})):
+    for dimension in ("axisymmetric", "3d"):
+        case, _ = resolve("finite", _scenario("val_finite_strain", kinematics="finite_strain", dimension=dimension))
+        assert case["kinematics"] == "finite_strain"
+    for name, changes in (("ch3_rolling_smooth", {}), ("ch4_giwm_aisi52100", {})):
         with pytest.raises(ScenarioError, match="kinematics = 'finite_strain': not implemented"):
             resolve(name, _scenario(name, kinematics="finite_strain", **changes))
     with pytest.raises(ScenarioError, match="kinematics"):
@@ -73,3 +77,23 @@ def test_the_full_hemisphere_under_finite_strain(tmp_path):
         row = rows[rows["scenario"] == f"val_finite_strain__kinematics-{kinematics}__load.interference_ratio-{ratio}"]
         force_ratio = metrics["normal_force_N"] / metrics["critical_force"]
         assert row["pipeline"].iloc[0] == pytest.approx(force_ratio, rel=1e-6)
+
+
+@pytest.mark.slow
+def test_finite_and_small_strain_agree_on_a_3d_hemisphere_at_omega_5(tmp_path):
+    """The hemisphere of val_finite_strain in 3D (a quarter, P1 tetrahedra, a coarse mesh) at
+    omega* = 5, where the strains are small: the two kinematics within 1 % in force, each
+    within 5 % of Jackson & Green, and the finite-strain steps' configurations converged."""
+    found = {}
+    for kinematics in ("small_strain", "finite_strain"):
+        raw = _scenario("val_finite_strain", dimension="3d", kinematics=kinematics,
+                        mesh={"elements_per_contact": 4}, solver={"load_steps": 3, "unload_steps": 1})
+        case, derived = resolve("hemisphere_3d", raw, "quick")
+        folder = tmp_path / kinematics
+        static_contact.solve(case, derived, folder, *static_contact.peak_load(case))
+        history = histories.step_history(folder, case["dimension"], current=kinematics == "finite_strain")
+        found[kinematics] = static_metrics(case, derived, history)
+        assert found[kinematics]["normal_force_N"] == pytest.approx(found[kinematics]["jackson_green_force_N"], rel=0.05)
+    assert found["finite_strain"]["normal_force_N"] == pytest.approx(found["small_strain"]["normal_force_N"], rel=0.01)
+    steps = pd.read_csv(tmp_path / "finite_strain" / "steps.tsv", sep="\t")
+    assert steps["configurations"].max() > 1 and found["finite_strain"]["max_force_balance_error"] < 1e-6

@@ -1,6 +1,6 @@
 """Checks of the FE contact solver on configurations with closed forms of their own (rule
 model_checks, with those of runin.checks): homogeneous compression of a block or cylinder
-(the J2 return map, finite strain), Cattaneo's partial slip and Carter's tractive rolling
+(the J2 return map; finite strain in 2D and 3D), Cattaneo's partial slip and Carter's tractive rolling
 (Coulomb friction with stick and slip). Each returns rows of the validation table
 (runin.validation)."""
 from __future__ import annotations
@@ -16,16 +16,20 @@ from .validation import bound, comparison
 COMPRESSION_E, COMPRESSION_NU, COMPRESSION_Y = 200e3, 0.3, 500.0  # MPa
 
 
-def compression(workdir: Path, table, strains, tail: float = 0.0, axisymmetric: bool = False,
+#: The compressed bodies: a plane-strain block 2 mm wide (mirrored at x = 0), an axisymmetric
+#: cylinder of radius 1 mm, a 3D cube 2 mm wide (a quarter, cut by x = 0 and y = 0; P1 tetrahedra).
+COMPRESSION_BODIES = ("block", "cylinder", "cube")
+
+
+def compression(workdir: Path, table, strains, tail: float = 0.0, body: str = "block",
                 finite: bool = False) -> pd.DataFrame:
-    """steps.tsv of a block 1 mm high on a frictionless support, pressed by a rigid flat
-    platen to the given strains (approach over the height): plane strain, 2 mm wide
-    (mirrored at x = 0), or `axisymmetric`, a cylinder of radius 1 mm; E 200 GPa, nu 0.3,
+    """steps.tsv of a body 1 mm high (COMPRESSION_BODIES) on a frictionless support, pressed by
+    a rigid flat platen to the given strains (approach over the height); E 200 GPa, nu 0.3,
     yield curve `table` [plastic strain, MPa] with slope `tail` beyond it; small strain, or
-    `finite` strain. Column radius_mm: the platen's contact edge on the current configuration
-    (x + u_x of the outermost surface node)."""
+    `finite` strain. Column area_mm2: the platen's contact area on the current configuration,
+    from the outermost surface node's x + u_x (and y + u_y): per mm of depth in plane strain."""
     from . import freefem
-    from .meshing import BodyMeshSpec, build_body_mesh
+    from .meshing import BlockMeshSpec, BodyMeshSpec, build_block_mesh, build_body_mesh
     from .solver_io import (
         Axi,
         ContactOptions,
@@ -39,21 +43,32 @@ def compression(workdir: Path, table, strains, tail: float = 0.0, axisymmetric: 
     )
 
     workdir.mkdir(parents=True, exist_ok=True)
-    spec = BodyMeshSpec(x_min=0.0, x_max=1.0, depth=1.0, zone=(0.0, 1.0), h_contact=0.25, h_far=0.25,
-                        zone_depth=1.0, axis=True)
-    build_body_mesh(workdir / "mesh.msh", spec)
+    if body == "cube":
+        build_block_mesh(workdir / "mesh.msh", BlockMeshSpec(x_min=0.0, x_max=1.0, y_max=1.0, depth=1.0,
+                                                             zone_x=(0.0, 1.0), zone_y=1.0, h_contact=0.25,
+                                                             h_far=0.25, zone_depth=1.0))
+    else:
+        build_body_mesh(workdir / "mesh.msh", BodyMeshSpec(x_min=0.0, x_max=1.0, depth=1.0, zone=(0.0, 1.0),
+                                                           h_contact=0.25, h_far=0.25, zone_depth=1.0, axis=True))
     write_program([Step(Control.DISPLACEMENT, float(e), 0.0, False, 1) for e in strains], workdir / "program.txt")
     write_hardening(table, tail, workdir / "hardening.txt")
-    kinematics = ({"axi": Axi.AXISYMMETRIC, "mirror": Mirror.NONE} if axisymmetric
-                  else {"axi": Axi.PLANE_STRAIN, "mirror": Mirror.HALF})
-    freefem.run("contact2d.edp", ContactOptions(mesh=workdir / "mesh.msh", program=workdir / "program.txt",
-                                                out=workdir, hardening=workdir / "hardening.txt", E=COMPRESSION_E,
-                                                nu=COMPRESSION_NU, roller=Support.ROLLER, cf=Counterface.FLAT,
-                                                vtk=False, finiteStrain=finite, **kinematics),
+    kinematics = {"block": {"axi": Axi.PLANE_STRAIN, "mirror": Mirror.HALF},
+                  "cylinder": {"axi": Axi.AXISYMMETRIC, "mirror": Mirror.NONE},
+                  "cube": {"mirror": Mirror.QUARTER}}[body]
+    freefem.run("contact3d.edp" if body == "cube" else "contact2d.edp",
+                ContactOptions(mesh=workdir / "mesh.msh", program=workdir / "program.txt", out=workdir,
+                               hardening=workdir / "hardening.txt", E=COMPRESSION_E, nu=COMPRESSION_NU,
+                               roller=Support.ROLLER, cf=Counterface.FLAT, vtk=False, finiteStrain=finite,
+                               **kinematics),
                 workdir / "freefem.log")
     steps = pd.read_csv(workdir / "steps.tsv", sep="\t")
-    surfaces = [pd.read_csv(workdir / f"surface_{int(k):04d}.txt", sep=r"\s+") for k in steps["step"]]
-    return steps.assign(radius_mm=[float((s["x_mm"] + s["ux_mm"]).max()) for s in surfaces])
+    def area(surface: pd.DataFrame) -> float:
+        side = float((surface["x_mm"] + surface["ux_mm"]).max())
+        if body == "cube":
+            return 4.0 * side * float((surface["y_mm"] + surface["uy_mm"]).max())
+        return math.pi * side**2 if body == "cylinder" else 2.0 * side
+    return steps.assign(area_mm2=[area(pd.read_csv(workdir / f"surface_{int(k):04d}.txt", sep=r"\s+"))
+                                  for k in steps["step"]])
 
 
 def plasticity(workdir: Path) -> list[dict]:
@@ -83,29 +98,35 @@ def plasticity(workdir: Path) -> list[dict]:
 
 def finite_strain(workdir: Path) -> list[dict]:
     """The updated Lagrangian (freefem/include/finite_strain.idp) on the uniaxial compression
-    of a cylinder (radius and height 1 mm, frictionless platens) to half its height, where
-    the stress is uniform and uniaxial, sigma = F / (pi r^2) with r its current radius:
-    perfectly plastic, sigma = sigma_Y at every step; with linear hardening H, against the
-    closed form in the logarithmic strain eps = ln(h0 / h), sigma = (sigma_Y + H eps) / (1 + H/E).
-    The sum of the steps' strain increments exceeds eps by about the half sum of their squares
-    (first order in the step), so the hardened stress is extrapolated from 40 and 80 steps
-    (Richardson: 2 s(80) - s(40)), and the halving of the error is a row of its own."""
+    of a cylinder (radius and height 1 mm, axisymmetric) and of a cube (side 2 mm, height 1 mm,
+    3D), frictionless platens, to half the height, where the stress is uniform and uniaxial,
+    sigma = F / A with A the current area: perfectly plastic, sigma = sigma_Y at every step;
+    with linear hardening H, against the closed form in the logarithmic strain
+    eps = ln(h0 / h), sigma = (sigma_Y + H eps) / (1 + H/E). The sum of the steps' strain
+    increments exceeds eps by about the half sum of their squares (first order in the step), so
+    the hardened stress is extrapolated from 40 and 80 steps (Richardson: 2 s(80) - s(40)), and
+    the halving of the error is a row of its own (the cylinder's)."""
     E, Y, H = COMPRESSION_E, COMPRESSION_Y, 2000.0
     def stress(run: pd.DataFrame) -> float:
-        return float(run["force"].iloc[-1] / (math.pi * run["radius_mm"].iloc[-1] ** 2))
-    perfect = compression(workdir / "perfect", [[0.0, Y]], np.linspace(0.0125, 0.5, 40), axisymmetric=True,
-                          finite=True)
-    hardened = {n: stress(compression(workdir / f"hardened_{n}", [[0.0, Y]], np.linspace(0.5 / n, 0.5, n), tail=H,
-                                      axisymmetric=True, finite=True)) for n in (40, 80)}
+        return float(run["force"].iloc[-1] / run["area_mm2"].iloc[-1])
     closed = (Y + H * math.log(2.0)) / (1.0 + H / E)
-    name = "finite strain"
-    return [comparison(name, "perfectly plastic F / (pi r^2) at half height (MPa)", stress(perfect), Y,
-                       "uniaxial yield on the current area", 1e-6),
-            comparison(name, "hardened stress at half height, extrapolated (MPa)",
-                       2.0 * hardened[80] - hardened[40], closed,
-                       "closed form in the logarithmic strain, (Y + H ln 2) / (1 + H/E)", 1e-4),
-            comparison(name, "error at 80 steps / error at 40 steps", (hardened[80] - closed) / (hardened[40] - closed),
-                       0.5, "first order in the step (finite_strain.idp)", 0.005, kind="consistency")]
+    name, rows = "finite strain", []
+    for body, label in (("cylinder", "F / (pi r^2)"), ("cube", "3D F / A")):
+        perfect = compression(workdir / f"{body}_perfect", [[0.0, Y]], np.linspace(0.0125, 0.5, 40), body=body,
+                              finite=True)
+        hardened = {n: stress(compression(workdir / f"{body}_hardened_{n}", [[0.0, Y]], np.linspace(0.5 / n, 0.5, n),
+                                          tail=H, body=body, finite=True)) for n in (40, 80)}
+        what = "" if body == "cylinder" else ", cube (3D)"
+        rows += [comparison(name, f"perfectly plastic {label} at half height (MPa)", stress(perfect), Y,
+                            "uniaxial yield on the current area", 1e-6),
+                 comparison(name, f"hardened stress at half height, extrapolated{what} (MPa)",
+                            2.0 * hardened[80] - hardened[40], closed,
+                            "closed form in the logarithmic strain, (Y + H ln 2) / (1 + H/E)", 1e-4)]
+        if body == "cylinder":
+            rows.append(comparison(name, "error at 80 steps / error at 40 steps",
+                                   (hardened[80] - closed) / (hardened[40] - closed), 0.5,
+                                   "first order in the step (finite_strain.idp)", 0.005, kind="consistency"))
+    return rows
 
 
 #: Cattaneo's case: a rigid cylinder (R 5 mm) pressed by P = 100 N/mm onto an elastic

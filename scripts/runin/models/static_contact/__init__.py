@@ -4,8 +4,9 @@ from .defaults import defaults, rough_indentation  # noqa: F401  (defaults: the 
 
 PLOTS = {"static_contact": ["pressure", "history", "profiles", "stress_depth"]}
 #: The kinematics by dimension (runin.resolve.check_kinematics): finite strain is the updated
-#: Lagrangian of freefem/include/finite_strain.idp, in 2D.
-KINEMATICS = {"plane_strain": ("small_strain", "finite_strain"), "axisymmetric": ("small_strain", "finite_strain")}
+#: Lagrangian of freefem/include/finite_strain.idp, in every dimension (the 2D and 3D drivers
+#: share it).
+KINEMATICS = {dimension: ("small_strain", "finite_strain") for dimension in ("plane_strain", "axisymmetric", "3d")}
 #: A rough body's plots besides (rule rough_maps; Appendix B).
 ROUGH_PLOTS = ["contact_map", "residual_topography", "contact_area"]
 
