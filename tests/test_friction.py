@@ -1,7 +1,9 @@
 """Coulomb friction with stick and slip (freefem/include/friction.idp) on Cattaneo's partial
 slip of a cylinder (runin.solver_checks.cattaneo): the stick zone against the closed form,
 full sliding at Q = mu P, and no sticking node beyond the friction cone; and on Carter's
-tractive rolling (runin.solver_checks.carter_run): the creep ratio at a held tangential force."""
+tractive rolling (runin.solver_checks.carter_run): the creep ratio at a held tangential force;
+and in 3D on a sphere (runin.solver_checks.sphere_friction_run): stick, partial slip and sliding
+in the same Newton, its slip directions linearised."""
 import math
 from pathlib import Path
 
@@ -38,6 +40,25 @@ def test_cattaneo_stick_zone_within_a_node_of_the_closed_form(tmp_path):
     full = loaded["tangential_force"].iloc[-1] / (solver_checks.CATTANEO_MU * solver_checks.CATTANEO_P)
     assert math.isclose(full, 1.0, rel_tol=1e-9)
     assert (steps["friction_violation"] <= 1e-9).all()
+
+
+def test_a_sphere_sticks_slips_and_slides_in_3d(tmp_path):
+    """A rigid sphere on a 3D half block (nu 0.45, 6 elements per Hertz radius) pressed by P, then
+    moved along x: every step converges within 25 Newton iterations (8 to 20 measured: the slip
+    direction is linearised), no sticking node leaves the cone, the stick zone shrinks as Q
+    grows and is gone at full sliding, where Q comes to mu P as the slip turns to x (the lateral
+    slip of the step that starts the sliding leaves Q 6e-5 short, the next step 2e-6)."""
+    shifts = [2.35e-4, 6.1e-4, 3e-3, 3.5e-3]
+    run = solver_checks.sphere_friction_run(tmp_path, 0.45, 6, shifts)
+    P, mu, n = solver_checks.CATTANEO_P, solver_checks.CATTANEO_MU, solver_checks.CATTANEO_LOAD_STEPS
+    assert run["iterations"].max() <= 25 and (run["friction_violation"] <= 1e-9).all()
+    moved = run.iloc[n:]
+    assert ((moved["force"] - P).abs() <= 1e-8 * P).all()
+    ratio = moved["tangential_force"] / (mu * P)
+    assert ratio.is_monotonic_increasing and 0.25 < ratio.iloc[0] < 0.35 and 0.65 < ratio.iloc[1] < 0.75
+    stick = moved["stick_radius_mm"] / moved["hertz_radius_mm"]
+    assert stick.is_monotonic_decreasing and 0.0 < stick.iloc[1] < stick.iloc[0] < 1.0
+    assert (moved["stick_dofs"].iloc[2:] == 0).all() and abs(ratio.iloc[-1] - 1.0) < 1e-5
 
 
 def test_tractive_rolling_holds_its_tangential_force_at_carters_creep(tmp_path):
