@@ -19,6 +19,10 @@
 //       A symmetric, in half storage (assembled with sym = 1): factorises A + diag(d) in `slot`
 //       (LDL^T, MUMPS SYM = 1; d the contact penalties, so that A need not be copied);
 //       returns 1 if the analysis was redone (new pattern), 0 if it was reused.
+//   long mumpsFactorisePairs(long slot, matrix A, real[int] d, real[int] pairs)
+//       as mumpsFactorise, with values added at entries of A's pattern besides the diagonal:
+//       pairs = [r0, c0, v0, r1, c1, v1, ...] (0-based; in half storage an entry off the
+//       diagonal is given once for both (r, c) and (c, r)). A is not changed.
 //   long mumpsSolve(long slot, real[int] x, real[int] b)
 //       x = A^-1 b with the slot's last factorisation.
 //   long mumpsSolveMany(long slot, real[int,int] X, real[int,int] B)
@@ -89,8 +93,10 @@ void call(Slot &s, MUMPS_INT job, const char *what) {
   if (s.id.info[0] < 0) fail(what, s);
 }
 
-long mumpsFactorise(const long &slotNo, Matrice_Creuse< double > *const &matrix,
-                    KN< double > *const &diagonalAdd) {
+void addPairs(std::vector< double > &values, HashMatrix< int, double > *A, const KN< double > *pairs);
+
+// A + diag(d) + the pairs (see mumpsFactorisePairs) factorised in `slot`.
+long factorise(long slotNo, Matrice_Creuse< double > *matrix, KN< double > *diagonalAdd, const KN< double > *pairs) {
   HashMatrix< int, double > *A = matrix->pHM();
   if (!A || A->n != A->m || !A->half)
     refuse("mumpsFactorise needs a square symmetric matrix in half storage (assembled with sym = 1)");
@@ -128,6 +134,7 @@ long mumpsFactorise(const long &slotNo, Matrice_Creuse< double > *const &matrix,
   }
   s.values.assign(A->aij, A->aij + nnz);
   for (int r = 0; r < A->n; ++r) s.values[s.diagonal[r]] += (*diagonalAdd)[r];
+  if (pairs) addPairs(s.values, A, pairs);
   s.id.n = A->n;
   s.id.nnz = nnz;
   s.id.irn = s.irn.data();
@@ -141,6 +148,16 @@ long mumpsFactorise(const long &slotNo, Matrice_Creuse< double > *const &matrix,
   call(s, JOB_FACTORISE, "factorisation");
   s.factorised = true;
   return same ? 0 : 1;
+}
+
+long mumpsFactorise(const long &slotNo, Matrice_Creuse< double > *const &matrix,
+                    KN< double > *const &diagonalAdd) {
+  return factorise(slotNo, matrix, diagonalAdd, nullptr);
+}
+
+long mumpsFactorisePairs(const long &slotNo, Matrice_Creuse< double > *const &matrix,
+                         KN< double > *const &diagonalAdd, KN< double > *const &pairs) {
+  return factorise(slotNo, matrix, diagonalAdd, pairs);
 }
 
 // The slot's factorisation for right-hand sides of size n (the caller `who` named in refusals).
@@ -233,7 +250,25 @@ size_t entry(const Rows &rows, int r, int c) {
   return (found != last && *found == c) ? rows.pos[found - rows.col.begin()] : rows.i.size();
 }
 
-Rows tangentRows, strainRows;
+Rows tangentRows, strainRows, pairRows;
+
+// Adds pairs = [r0, c0, v0, r1, c1, v1, ...] to the values of A's entries (r, c), which A's
+// pattern must hold; in half storage an entry off the diagonal stands for (r, c) and (c, r),
+// so that a symmetric pair is given once.
+void addPairs(std::vector< double > &values, HashMatrix< int, double > *A, const KN< double > *pairs) {
+  if (pairs->N() % 3 != 0) refuse("mumpsFactorisePairs: pairs of " + std::to_string(pairs->N()) + " numbers, not triples");
+  index(pairRows, A);
+  for (long t = 0; t + 2 < pairs->N(); t += 3) {
+    const int r = (int)(*pairs)[t], c = (int)(*pairs)[t + 1];
+    if (r < 0 || c < 0 || r >= A->n || c >= A->n)
+      refuse("mumpsFactorisePairs: entry (" + std::to_string(r) + ", " + std::to_string(c) + ") outside the matrix");
+    size_t at = entry(pairRows, r, c);
+    if (at == A->nnz && A->half) at = entry(pairRows, c, r);
+    if (at == A->nnz)
+      refuse("mumpsFactorisePairs: the pattern lacks entry (" + std::to_string(r) + ", " + std::to_string(c) + ")");
+    values[at] += (*pairs)[t + 2];
+  }
+}
 
 //   long plasticTangent(matrix K, matrix B, real[int] coef, real[int] trace)
 //       Adds to K (holding the elastic stiffness) the plastic part of the consistent tangent,
@@ -381,6 +416,9 @@ long radialReturn(KN< double > *const &strain, KN< double > *const &state, KN< d
 static void Load_Init() {
   Global.Add("mumpsFactorise", "(",
              new OneOperator3_< long, long, Matrice_Creuse< double > *, KN< double > * >(mumpsFactorise));
+  Global.Add("mumpsFactorisePairs", "(",
+             new OneOperator4_< long, long, Matrice_Creuse< double > *, KN< double > *, KN< double > * >(
+                 mumpsFactorisePairs));
   Global.Add("mumpsSolve", "(",
              new OneOperator3_< long, long, KN< double > *, KN< double > * >(mumpsSolve));
   Global.Add("mumpsSolveMany", "(",
