@@ -143,6 +143,30 @@ def test_a_static_scenario_takes_a_tangential_force_with_friction(tmp_path):
     assert list(steps["control"]) == [1, 3, 2] and (steps["friction_violation"] <= 1e-9).all()
 
 
+@pytest.mark.slow
+def test_a_3d_static_scenario_takes_a_tangential_force_with_friction(tmp_path):
+    """val_sphere_on_flat_3d (nu 0.32) with friction 0.3 and Q = 0.15 P at the quick profile,
+    through the model's own solve and history: a half block, Q reached exactly, no sticking node
+    beyond mu p, a stick radius between 0 and the Hertz radius that shrinks as Q grows, and
+    below Mindlin's, which this contact's coupling (Dundurs' beta 0.26) lowers (docs/method.md)."""
+    raw = yaml.safe_load((SCENARIO.parent / "val_sphere_on_flat_3d.yaml").read_text())
+    raw.pop("sweep", None)
+    raw["friction"] = 0.3
+    raw["load"]["traction_ratio"] = 0.15
+    case, derived = resolve("mindlin", raw, "quick")
+    static_contact.solve(case, derived, tmp_path, *static_contact.peak_load(case))
+    history = histories.step_history(tmp_path, case["dimension"], friction=True)
+    m = friction_metrics(case, derived, history)
+    P = case["load"]["normal_force"]
+    assert m["tangential_force_N"] == pytest.approx(0.15 * P, rel=1e-9)
+    assert 0.0 < m["stick_radius_mm"] < m["mindlin_stick_radius_mm"] < derived["hertz_radius"]
+    steps = pd.read_csv(tmp_path / "steps.tsv", sep="\t")
+    loaded = history[history["tangential_force_N"] > 0.0]
+    assert (steps["control"] == 3).sum() == case["solver"]["load_steps"] and loaded["stick_radius_mm"].is_monotonic_decreasing
+    assert (steps["friction_violation"] <= 1e-9).all()
+    assert (histories.read_surface_3d(tmp_path / "surface_0001.txt")["x_mm"] < 0.0).any()  # the half block
+
+
 def test_friction_keys_are_refused_where_they_do_not_apply():
     raw = yaml.safe_load(SCENARIO.read_text())
     raw.pop("sweep")
@@ -156,6 +180,10 @@ def test_friction_keys_are_refused_where_they_do_not_apply():
            "load": {"normal_force": "10 N"}}
     with pytest.raises(ScenarioError, match="axisymmetric"):
         resolve("axi", axi)
+    pin = {**axi, "dimension": "3d", "geometry": {"kind": "pin_on_flat", "radius": "5 mm"},
+           "load": {"normal_force": "10 N", "traction_ratio": 0.1}}
+    with pytest.raises(ScenarioError, match="presses a sphere_on_flat"):
+        resolve("pin", pin)
     ball = {"model": "rolling_contact", "dimension": "3d", "friction": 0.3,
             "geometry": {"kind": "sphere_on_flat", "radius": "5 mm"}, "material": {"E": "200 GPa", "nu": 0.3},
             "load": {"normal_force": "10 N"}, "motion": {"rolling_distance": "0.5 mm"}}

@@ -143,6 +143,20 @@ def hertz_fit(surface: pd.DataFrame) -> tuple[float, float]:
     return float(np.sqrt(c0)), float(np.sqrt(-c0 / c1))
 
 
+def stick_radius(surface: pd.DataFrame) -> float:
+    """Radius sqrt(2 A / pi) of the sticking nodes of a 3D Coulomb contact's surface table on a
+    half block (y >= 0) whose top is a regular grid there [mm]: A the sum of their grid cells
+    (h^2, half of it on the plane y = 0), h the grid's spacing along y = 0; 0 where none
+    sticks."""
+    stick = surface[surface["stick"] > 0.5]
+    on_plane = np.sort(stick.loc[stick["y_mm"].abs() < 1e-12, "x_mm"].to_numpy())
+    if on_plane.size < 2:
+        return 0.0
+    h = float(np.median(np.diff(on_plane)))
+    cells = len(stick) - 0.5 * on_plane.size
+    return math.sqrt(2.0 * h * h * cells / math.pi)
+
+
 def step_history(run_dir: Path, dimension: str, surfaces: dict[int, pd.DataFrame] | None = None,
                  current: bool = False, friction: bool = False) -> pd.DataFrame:
     """One row per load step (CONTRACT history.csv), the first row the unloaded initial state.
@@ -150,7 +164,8 @@ def step_history(run_dir: Path, dimension: str, surfaces: dict[int, pd.DataFrame
     `surfaces` (from read_surfaces) saves reading the surface files again. `current`
     (finite strain): the contact's size on the current configuration, at x + u_x of the
     surface nodes; else on the undeformed one, as small strain has it. `friction` (Coulomb
-    stick and slip): the tangential force (N/mm in plane strain) and the stick half width."""
+    stick and slip): the tangential force (N/mm in plane strain) and the stick half width (3D:
+    the stick radius)."""
     steps = pd.read_csv(run_dir / "steps.tsv", sep="\t")
     surfaces = surfaces if surfaces is not None else read_surfaces(run_dir)
     line, solid = dimension == "plane_strain", dimension == "3d"
@@ -182,7 +197,10 @@ def step_history(run_dir: Path, dimension: str, surfaces: dict[int, pd.DataFrame
             row["fitted_max_pressure_MPa"], row["fitted_contact_radius_mm"] = hertz_fit(full)
         if friction:
             row[tangential_force_column(dimension)] = float(s["tangential_force"])
-            row["stick_half_width_mm"] = stick_half_width(surface)
+            if solid:
+                row["stick_radius_mm"] = stick_radius(full)
+            else:
+                row["stick_half_width_mm"] = stick_half_width(surface)
         if line:
             row["contact_half_width_mm"] = edge
             row["mean_pressure_MPa"] = force / (2.0 * edge) if edge > 0 else 0.0

@@ -157,10 +157,10 @@ def tangential_load(name: str, case: dict, derived: dict) -> None:
     """Friction of a static or rolling contact: in plane strain Coulomb's stick and slip
     (freefem/include/friction.idp), with a tangential force applied after the normal load
     (load.tangential_force, or load.traction_ratio of the normal force) below friction times
-    the normal force, and held while a cylinder rolls (tractive rolling); in 3D the fully
-    sliding traction of a static 3D pin (no tangential force); refused in axisymmetry and for
-    a rolling ball (the wear models that start from these defaults keep their own).
-    derived["tangential_force"]: Q [N/mm], 0 without one."""
+    the normal force, and held while a cylinder rolls (tractive rolling); in 3D stick and slip
+    under a tangential force too, and without one the fully sliding traction of a static 3D pin;
+    refused in axisymmetry and for a rolling ball (the wear models that start from these
+    defaults keep their own). derived["tangential_force"]: Q [N/mm, N in 3D], 0 without one."""
     load, mu = case["load"], case.get("friction")
     given = [k for k in ("tangential_force", "traction_ratio") if k in load]
     derived["tangential_force"] = 0.0
@@ -175,19 +175,24 @@ def tangential_load(name: str, case: dict, derived: dict) -> None:
                             "no load.tangential_force or load.traction_ratio")
     if mu is not None and case["dimension"] == "axisymmetric":
         raise ScenarioError(name, "friction", mu, "not implemented in this version for an axisymmetric static "
-                            "contact: friction runs in plane strain (stick and slip) or 3d (full sliding)")
+                            "contact: friction runs in plane strain or 3d")
     if not given:
         return
     key = given[0]
-    if len(given) > 1 or case["dimension"] != "plane_strain" or not mu:
+    if len(given) > 1 or (case["model"] == "rolling_contact" and case["dimension"] != "plane_strain") or not mu:
         raise ScenarioError(name, f"load.{key}", load[key], "expected one of load.tangential_force and "
-                            "load.traction_ratio, with friction (a Coulomb coefficient) in plane_strain")
+                            "load.traction_ratio, with friction (a Coulomb coefficient), in plane_strain or "
+                            "(static) 3d")
+    if case["dimension"] == "3d" and case["geometry"]["kind"] != "sphere_on_flat":
+        raise ScenarioError(name, f"load.{key}", load[key], "not implemented in this version: stick and slip in 3d "
+                            "under a tangential force presses a sphere_on_flat")
     if key == "traction_ratio" and "normal_force" not in load:
         raise ScenarioError(name, "load.traction_ratio", load[key], "needs load.normal_force (Q is its multiple)")
     Q = load[key] if key == "tangential_force" else load[key] * load["normal_force"]
     if "normal_force" in load and not 0.0 <= Q < mu * load["normal_force"]:
         raise ScenarioError(name, f"load.{key}", load[key], f"expected a tangential force from 0 to below friction x "
-                            f"normal force = {mu * load['normal_force']:.6g} N/mm (beyond it the contact slides)")
+                            f"normal force = {mu * load['normal_force']:.6g} {'N' if case['dimension'] == '3d' else 'N/mm'}"
+                            f" (beyond it the contact slides)")
     derived["tangential_force"] = Q
 
 

@@ -34,22 +34,32 @@ def mesh_spec(case: dict, contact_size: float | None = None) -> BodyMeshSpec:
                         zone_depth=mesh["zone_depth"], grading=mesh["grading"], axis=not whole)
 
 
+def tangentially_loaded(case: dict) -> bool:
+    """The scenario applies a tangential force after the normal load."""
+    return any(key in case["load"] for key in ("tangential_force", "traction_ratio"))
+
+
 def sliding_friction(case: dict) -> float:
-    """Coulomb coefficient of the traction mu p along +x in a 3D static solve (0: none)."""
-    return float(case.get("friction") or 0.0) if case["dimension"] == "3d" else 0.0
+    """Coulomb coefficient of the traction mu p along +x in a 3D static solve without a
+    tangential force (0: none)."""
+    solid = case["dimension"] == "3d" and not tangentially_loaded(case)
+    return float(case.get("friction") or 0.0) if solid else 0.0
 
 
 def coulomb_friction(case: dict) -> float:
-    """Coulomb coefficient of the stick and slip of a plane-strain static or rolling contact
-    (freefem/include/friction.idp; 0: frictionless)."""
+    """Coulomb coefficient of the stick and slip of a plane-strain static or rolling contact,
+    or of a 3D static one under a tangential force (freefem/include/friction.idp; 0:
+    frictionless)."""
     plane = case["model"] in ("static_contact", "rolling_contact") and case["dimension"] == "plane_strain"
-    return float(case.get("friction") or 0.0) if plane else 0.0
+    solid = case["model"] == "static_contact" and case["dimension"] == "3d" and tangentially_loaded(case)
+    return float(case.get("friction") or 0.0) if plane or solid else 0.0
 
 
 def block_spec(case: dict, contact_size: float | None = None) -> BlockMeshSpec:
     """Quarter block (symmetry planes x = 0 and y = 0) of a 3D static case, or the half block
     (symmetric in y only) when friction along x breaks the symmetry in x; a rough block has
-    no symmetry: the whole block, its top gridded over the fine zone (the height map's nodes)."""
+    no symmetry: the whole block, its top gridded over the fine zone (the height map's nodes);
+    so is the top of a half block under Coulomb friction (runin.histories.stick_radius)."""
     geometry, mesh = case["geometry"], case["mesh"]
     h = contact_size or mesh["contact_size"]
     zone = min(max(mesh["zone_half_width"], h), 0.5 * geometry["width"])
@@ -58,10 +68,11 @@ def block_spec(case: dict, contact_size: float | None = None) -> BlockMeshSpec:
                              depth=geometry["depth"], zone_x=(-zone, zone), zone_y=zone, h_contact=h,
                              h_far=max(mesh["far_size"], h), zone_depth=mesh["zone_depth"], grading=mesh["grading"],
                              structured_top=True, full=True)
-    half = sliding_friction(case) > 0.0
+    half = sliding_friction(case) > 0.0 or coulomb_friction(case) > 0.0
     return BlockMeshSpec(x_min=-geometry["width"] if half else 0.0, x_max=geometry["width"], y_max=geometry["width"],
                          depth=geometry["depth"], zone_x=(-zone if half else 0.0, zone), zone_y=zone, h_contact=h,
-                         h_far=max(mesh["far_size"], h), zone_depth=mesh["zone_depth"], grading=mesh["grading"])
+                         h_far=max(mesh["far_size"], h), zone_depth=mesh["zone_depth"], grading=mesh["grading"],
+                         structured_top=coulomb_friction(case) > 0.0)
 
 
 def study_sizes(case: dict, derived: dict) -> list[tuple[str, float]]:
@@ -78,7 +89,8 @@ def mesh_specs(case: dict, derived: dict) -> list[tuple[object, object, dict]]:
     fine zone and element size), for runin.meshability."""
     if case["dimension"] == "3d":
         keys = {"zone": "mesh.zone_half_width", "zone_y": "mesh.zone_half_width", "zone_depth": "mesh.zone_depth"}
-        return [(block_spec(case), None, keys if rough_indentation(case) else {})]
+        spec = block_spec(case)
+        return [(spec, None, keys if spec.structured_top else {})]
     top, keys = body_profile(case, derived), {"zone": "mesh.zone_half_width"}
     study = [(mesh_spec(case, size), top, dict(keys, contact_size="mesh.study")) for _, size in study_sizes(case, derived)]
     return [(mesh_spec(case), top, keys)] + study

@@ -49,7 +49,7 @@ def static_metrics(case: dict, derived: dict, history: pd.DataFrame) -> dict:
         hertz_size = derived["hertz_half_width" if line else "hertz_radius"]
         metrics["hertz_" + size_col] = hertz_size
         metrics["contact_size_error"] = relative(metrics[size_col], hertz_size)
-    if "stick_half_width_mm" in history:
+    if "stick_half_width_mm" in history or "stick_radius_mm" in history:
         metrics.update(friction_metrics(case, derived, history))
     residual = residual_rows(history)
     metrics["residual_depth_per_cycle_um"] = [float(v) for v in residual["residual_depth_um"]]
@@ -72,14 +72,20 @@ def jackson_green_metrics(case: dict, derived: dict, interference: float) -> dic
 
 
 def friction_metrics(case: dict, derived: dict, history: pd.DataFrame) -> dict:
-    """The tangential force [N/mm] and stick half width [mm] at the largest tangential force
-    of the last cycle, and Cattaneo's c = b sqrt(1 - Q / (mu P)) (Johnson 1985, section 7.1;
-    b the Hertz half width) where the normal force and Hertz give it."""
-    column = tangential_force_column(case["dimension"])
+    """The tangential force [N/mm, N in 3D] and stick half width (3D: radius) [mm] at the
+    largest tangential force of the last cycle, and beside it, where the normal force and
+    Hertz give it, Cattaneo's c = b sqrt(1 - Q / (mu P)) (b the Hertz half width) or Mindlin's
+    c = a (1 - Q / (mu P))^(1/3) (a the Hertz radius; Johnson 1985, sections 7.1-7.2), exact
+    for Dundurs' beta = 0 only (docs/method.md: how far a rigid counterface departs from it)."""
+    column, solid = tangential_force_column(case["dimension"]), case["dimension"] == "3d"
+    size = "stick_radius_mm" if solid else "stick_half_width_mm"
     last = history[history["pass"] == history["pass"].max()]
     row = last.loc[last[column].abs().idxmax()]
-    found = {column: float(row[column]), "stick_half_width_mm": float(row["stick_half_width_mm"])}
+    found = {column: float(row[column]), size: float(row[size])}
     P, mu = case["load"].get("normal_force"), case["friction"]
-    if P and "hertz_half_width" in derived:
-        found["cattaneo_stick_half_width_mm"] = derived["hertz_half_width"] * max(1.0 - row[column] / (mu * P), 0.0) ** 0.5
+    slip = max(1.0 - row[column] / (mu * P), 0.0) if P else 0.0
+    if P and solid and "hertz_radius" in derived:
+        found["mindlin_stick_radius_mm"] = derived["hertz_radius"] * slip ** (1.0 / 3.0)
+    elif P and "hertz_half_width" in derived:
+        found["cattaneo_stick_half_width_mm"] = derived["hertz_half_width"] * slip**0.5
     return found

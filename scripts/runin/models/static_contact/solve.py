@@ -73,8 +73,8 @@ def solver_options(case: dict, derived: dict, workdir: Path) -> ContactOptions:
     tables they name (counterface, body, yield curve)."""
     geometry = case["geometry"]
     pin = geometry["kind"] == "pin_on_flat"
-    solid_mirror = Mirror.HALF if sliding_friction(case) else Mirror.QUARTER
     coulomb = coulomb_friction(case)
+    solid_mirror = Mirror.HALF if sliding_friction(case) or coulomb else Mirror.QUARTER
     mirror = {"plane_strain": Mirror.NONE if coulomb else Mirror.HALF, "axisymmetric": Mirror.NONE,
               "3d": Mirror.NONE if rough_indentation(case) else solid_mirror}[case["dimension"]]
     options = ContactOptions(
