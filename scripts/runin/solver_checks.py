@@ -194,35 +194,31 @@ def sphere_friction_run(workdir: Path, nu: float, elements_per_a: int, shifts: l
     """steps.tsv of a rigid sphere (CATTANEO_R) pressed by CATTANEO_P [N] onto the half (y >= 0)
     of a 3D block 24 a wide and 12 a deep (E CATTANEO_E, Poisson's ratio nu; a the Hertz radius),
     Coulomb friction CATTANEO_MU with stick and slip, in CATTANEO_LOAD_STEPS force-controlled
-    steps, then moved along x to each of `shifts` [mm] at that force; the top of the fine zone
-    (1.3 a around the contact, 0.3 a deep) a regular grid of a / elements_per_a. Column
-    stick_radius_mm: the radius of the sticking nodes' area, sqrt(2 A / pi), A the sum of their
-    grid cells (half a cell on the plane y = 0)."""
+    steps (normal_load), then moved along x to each of `shifts` [mm] at that force; the top of
+    the fine zone (1.3 a around the contact, 0.3 a deep) a regular grid of a / elements_per_a.
+    Column stick_radius_mm: runin.histories.stick_radius of each step."""
     from . import freefem
     from .analytic import contact_modulus, hertz_point
+    from .histories import read_surface_3d, stick_radius
     from .meshing import BlockMeshSpec, build_block_mesh
     from .solver_io import ContactOptions, Control, Counterface, Mirror, Step, write_program
 
     a = hertz_point(CATTANEO_P, CATTANEO_R, contact_modulus(CATTANEO_E, nu)).radius
-    h = a / elements_per_a
     workdir.mkdir(parents=True, exist_ok=True)
     build_block_mesh(workdir / "mesh.msh", BlockMeshSpec(x_min=-12 * a, x_max=12 * a, y_max=12 * a, depth=12 * a,
-                                                         zone_x=(-1.3 * a, 1.3 * a), zone_y=1.3 * a, h_contact=h,
-                                                         h_far=3 * a, zone_depth=0.3 * a, structured_top=True))
+                                                         zone_x=(-1.3 * a, 1.3 * a), zone_y=1.3 * a,
+                                                         h_contact=a / elements_per_a, h_far=3 * a, zone_depth=0.3 * a,
+                                                         structured_top=True))
     guess = a**2 / (2.0 * CATTANEO_R)
-    steps = [Step(Control.FORCE, CATTANEO_P * k / CATTANEO_LOAD_STEPS, guess, False, 1)
-             for k in range(1, CATTANEO_LOAD_STEPS + 1)]
-    write_program(steps + [Step(Control.FORCE, CATTANEO_P, guess, False, 1, x) for x in shifts], workdir / "program.txt")
+    write_program(normal_load(a) + [Step(Control.FORCE, CATTANEO_P, guess, False, 1, x) for x in shifts],
+                  workdir / "program.txt")
     freefem.run("contact3d.edp", ContactOptions(mesh=workdir / "mesh.msh", program=workdir / "program.txt",
                                                 out=workdir, E=CATTANEO_E, nu=nu, mirror=Mirror.HALF,
                                                 cf=Counterface.CIRCLE, cfR=CATTANEO_R, mu=CATTANEO_MU, coulomb=True,
                                                 vtk=False), workdir / "freefem.log")
     run = pd.read_csv(workdir / "steps.tsv", sep="\t")
-    def stick_radius(step: int) -> float:
-        surface = pd.read_csv(workdir / f"surface_{step:04d}.txt", sep=r"\s+")
-        cells = np.where(surface["y_mm"].abs() < 1e-9 * a, 0.5, 1.0) * (surface["stick"] > 0.5)
-        return math.sqrt(2.0 * h * h * float(cells.sum()) / math.pi)
-    return run.assign(stick_radius_mm=[stick_radius(int(k)) for k in run["step"]], hertz_radius_mm=a)
+    radii = [stick_radius(read_surface_3d(workdir / f"surface_{int(k):04d}.txt")) for k in run["step"]]
+    return run.assign(stick_radius_mm=radii, hertz_radius_mm=a)
 
 
 def normal_load(a: float, x: float = 0.0) -> list:

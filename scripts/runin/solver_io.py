@@ -126,8 +126,8 @@ class ContactOptions:
     wearRate: float = 0.0
     roller: Support = Support.CLAMPED
     mu: float = 0.0  #: Coulomb friction of a counterface fully sliding along +x: traction mu p
-    #: Coulomb friction with stick and slip of coefficient mu instead (2D and 3D, which factorises by
-    #: UMFPACK; freefem/include/friction.idp):
+    #: Coulomb friction with stick and slip of coefficient mu instead (2D and 3D;
+    #: freefem/include/friction.idp):
     #: the counterface's tangential move is the change of its position cfX (program Step.x)
     coulomb: bool = False
     #: finite strain: the updated Lagrangian steps of freefem/include/finite_strain.idp

@@ -153,6 +153,10 @@ def contact_estimate(name: str, case: dict, E_star: float) -> tuple[dict, float,
     return derived, size, overlap
 
 
+#: The load keys of a tangential force applied after the normal load.
+TANGENTIAL_LOADS = ("tangential_force", "traction_ratio")
+
+
 def tangential_load(name: str, case: dict, derived: dict) -> None:
     """Friction of a static or rolling contact: in plane strain Coulomb's stick and slip
     (freefem/include/friction.idp), with a tangential force applied after the normal load
@@ -162,7 +166,7 @@ def tangential_load(name: str, case: dict, derived: dict) -> None:
     refused in axisymmetry and for a rolling ball (the wear models that start from these
     defaults keep their own). derived["tangential_force"]: Q [N/mm, N in 3D], 0 without one."""
     load, mu = case["load"], case.get("friction")
-    given = [k for k in ("tangential_force", "traction_ratio") if k in load]
+    given = [k for k in TANGENTIAL_LOADS if k in load]
     derived["tangential_force"] = 0.0
     if case["model"] not in ("static_contact", "rolling_contact"):  # the wear models use their own friction
         return

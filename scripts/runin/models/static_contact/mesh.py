@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from ...meshing import BlockMeshSpec, BodyMeshSpec
-from .defaults import rough_indentation
+from .defaults import TANGENTIAL_LOADS, rough_indentation
 
 
 def body_profile(case: dict, derived: dict):
@@ -36,7 +36,7 @@ def mesh_spec(case: dict, contact_size: float | None = None) -> BodyMeshSpec:
 
 def tangentially_loaded(case: dict) -> bool:
     """The scenario applies a tangential force after the normal load."""
-    return any(key in case["load"] for key in ("tangential_force", "traction_ratio"))
+    return any(key in case["load"] for key in TANGENTIAL_LOADS)
 
 
 def sliding_friction(case: dict) -> float:
@@ -68,11 +68,12 @@ def block_spec(case: dict, contact_size: float | None = None) -> BlockMeshSpec:
                              depth=geometry["depth"], zone_x=(-zone, zone), zone_y=zone, h_contact=h,
                              h_far=max(mesh["far_size"], h), zone_depth=mesh["zone_depth"], grading=mesh["grading"],
                              structured_top=True, full=True)
-    half = sliding_friction(case) > 0.0 or coulomb_friction(case) > 0.0
+    coulomb = coulomb_friction(case) > 0.0
+    half = coulomb or sliding_friction(case) > 0.0
     return BlockMeshSpec(x_min=-geometry["width"] if half else 0.0, x_max=geometry["width"], y_max=geometry["width"],
                          depth=geometry["depth"], zone_x=(-zone if half else 0.0, zone), zone_y=zone, h_contact=h,
                          h_far=max(mesh["far_size"], h), zone_depth=mesh["zone_depth"], grading=mesh["grading"],
-                         structured_top=coulomb_friction(case) > 0.0)
+                         structured_top=coulomb)
 
 
 def study_sizes(case: dict, derived: dict) -> list[tuple[str, float]]:
