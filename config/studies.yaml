@@ -82,6 +82,21 @@ studies:
       long_block_lead_in: {width: 60 mm, lead_in_half_widths: 20}
       long_block_lead_in_force_control: {width: 60 mm, lead_in_half_widths: 20, force_of: long_block_lead_in}
       long_block_long_lead_in: {width: 60 mm, lead_in_half_widths: 40}
+  # Seconds per rolling step with Coulomb friction against the same rolling without it, on one
+  # mesh (scripts/studies/friction_steps.py): the shakedown study's keys for the cylinder,
+  # block and mesh, at each Hertz p0 / k of `load_ratios` (1.5 k stays elastic, 4.6 k yields
+  # with and without traction), Q = traction_ratio x P held under Coulomb `friction`.
+  friction_steps:
+    scenario: ch3_rolling_smooth
+    material: {E: 70 GPa, nu: 0.3, yield_stress: 270 MPa, hardening: none}
+    friction: 0.6
+    traction_ratio: 0.3
+    load_ratios: [1.5, 4.6]
+    passes: 2
+    elements: 8
+    step_fraction: 0.125
+    lead_in_half_widths: 2
+    track_half_widths: 8
   # Shakedown and ratcheting of line rolling (scripts/studies/rolling_shakedown.py):
   # a rigid cylinder of `scenario` rolls `passes` times under force control over an
   # elastic-perfectly plastic block at Hertz p0 = ratio x k (k = sigma_Y / sqrt(3)) for each of
@@ -136,6 +151,17 @@ studies:
     scenarios: [ch5_lubricated_case1, ch5_lubricated_case2]
     profile: full
 studies_quick:
+  friction_steps:
+    scenario: ch3_rolling_smooth
+    material: {E: 70 GPa, nu: 0.3, yield_stress: 270 MPa, hardening: none}
+    friction: 0.6
+    traction_ratio: 0.3
+    load_ratios: [1.5]
+    passes: 1
+    elements: 3
+    step_fraction: 0.5
+    lead_in_half_widths: 1
+    track_half_widths: 3
   rolling_shakedown:
     scenario: ch3_rolling_smooth
     material: {E: 70 GPa, nu: 0.3, yield_stress: 270 MPa, hardening: none}

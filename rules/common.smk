@@ -268,6 +268,7 @@ STUDY_FILES = {"solve_scaling": ["solve_scaling.csv", "solve_scaling.png"], "rol
                "rolling_shakedown": ["rolling_shakedown.csv", "rolling_shakedown_profiles.csv",
                                      "rolling_shakedown.png"],
                "rolling_3d_steps": ["rolling_3d_steps.csv", "rolling_3d_steps_steps.tsv"],
+               "friction_steps": ["friction_steps.csv"],
                "ehl_check": ["ehl_check.csv"],
                "lubrication_sensitivity": ["lubrication_sensitivity.csv", "lubrication_sensitivity.png"]}
 

@@ -193,6 +193,22 @@ use rule rolling_shakedown_row as rolling_shakedown_traction_row with:
         traction=True,
 
 
+rule friction_steps:
+    input:
+        scenario=lambda wc: f"config/scenarios/{study_settings(wc, 'friction_steps')['scenario']}.yaml",
+        code=code("scripts/studies/friction_steps.py"),
+    output:
+        table=f"{RESULTS}/{{study_set}}/friction_steps.csv",
+    params:
+        study=lambda wc: study_settings(wc, "friction_steps"),
+    threads: 1
+    resources:
+        mem_mb=4000,
+        runtime=60,
+    script:
+        "../scripts/studies/friction_steps.py"
+
+
 rule rolling_shakedown:
     input:
         rows=lambda wc: shakedown_rows(wc, "row"),

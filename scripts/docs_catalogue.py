@@ -34,6 +34,12 @@ BENCHMARKS = {
     "solve_scaling.csv": ("Solver cost", "FreeFEM time against DOFs",
                           "one solve of the 2D and 3D solvers at several element sizes, elastic and plastic, "
                           "with the fitted exponent of t ~ DOFs^n", STUDIES.format("solve_scaling")),
+    "friction_steps.csv": ("Solver cost", "A rolling step with Coulomb friction",
+                           "a rigid cylinder rolled twice over an elastic-perfectly plastic aluminium block "
+                           "(8 elements per a, steps of a/8) at p0 = 1.5 k (elastic) and 4.6 k (plastic), "
+                           "frictionless and holding Q = 0.3 P under friction 0.6: seconds per rolling step and "
+                           "the tractive run's over the frictionless one's (target: 1.5)",
+                           STUDIES.format("friction_steps")),
     "rolling_steps.csv": ("Solver cost", "A rolling step of `ch3_rolling_smooth`",
                           "seconds per rolling step and where they go (the solver's own profile)",
                           STUDIES.format("rolling_steps")),

@@ -15,14 +15,14 @@ from conftest import ROOT, WORKFLOW_CORES
 STUDY_RULES = {"solve_scaling", "rolling_steps", "rolling_step_row", "rolling_step_study", "rolling_track_row",
                "rolling_track_study", "rough_grid_study", "rolling_3d_steps", "ehl_check",
                "lubrication_sensitivity", "rolling_steadiness_row", "rolling_steadiness", "rolling_shakedown_row",
-               "rolling_shakedown_traction_row", "rolling_shakedown"}
+               "rolling_shakedown_traction_row", "rolling_shakedown", "friction_steps"}
 #: The files of benchmarks/ that the studies produce (the others: whole-run timings).
 PUBLISHED = {"solve_scaling.csv", "solve_scaling.png", "rolling_steps.csv", "rolling_step_study.csv",
              "rolling_step_study_rough2d.csv", "rolling_step_study_rough3d.csv", "rolling_step_study_jamari.csv",
              "rolling_track_study.csv", "rolling_track_profiles.csv", "rough_grid_study.csv", "ehl_check.csv",
              "lubrication_sensitivity.csv", "lubrication_sensitivity.png", "rolling_steadiness.csv",
              "rolling_steadiness_profiles.csv", "rolling_steadiness.png", "rolling_shakedown.csv",
-             "rolling_shakedown_profiles.csv", "rolling_shakedown.png"}
+             "rolling_shakedown_profiles.csv", "rolling_shakedown.png", "friction_steps.csv"}
 
 
 def snakemake(results, *args):

@@ -100,6 +100,26 @@ $defs:
                 lead_in_half_widths: {type: number, minimum: 0}
                 force_of: {type: string, description: the run whose force at the track middle this run rolls at}
                 track_mm: {type: number, exclusiveMinimum: 0, description: "this run's track [mm]"}
+      friction_steps:
+        type: object
+        required: [scenario, material, friction, traction_ratio, load_ratios, passes, elements, step_fraction,
+                   lead_in_half_widths, track_half_widths]
+        additionalProperties: false
+        properties:
+          scenario: {type: string, description: the rolling scenario whose cylinder and block depth the runs take}
+          material: {type: object, description: the scenario's material block replaced (no hardening)}
+          friction: {type: number, exclusiveMinimum: 0, description: the Coulomb coefficient of the tractive runs}
+          traction_ratio: {type: number, exclusiveMinimum: 0, description: "the tangential force held, Q / P"}
+          load_ratios:
+            type: array
+            minItems: 1
+            items: {type: number, exclusiveMinimum: 0}
+            description: "Hertz peak pressures p0 / k, k = sigma_Y / sqrt(3)"
+          passes: {type: integer, minimum: 1}
+          elements: {type: number, exclusiveMinimum: 0, description: "elements per Hertz half width a"}
+          step_fraction: {type: number, exclusiveMinimum: 0, description: "rolling step [a]"}
+          lead_in_half_widths: {type: number, minimum: 0, description: "the lead-in before the track [a]"}
+          track_half_widths: {type: number, exclusiveMinimum: 0, description: "the track [a]"}
       rolling_shakedown:
         type: object
         required: [scenario, material, load_ratios, passes, elements, step_fraction, lead_in_half_widths,

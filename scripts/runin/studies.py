@@ -3,6 +3,7 @@ scenario with its load, mesh or solver changed, resolved for one pass, and that 
 in a scratch folder."""
 from __future__ import annotations
 
+import math
 import tempfile
 import time
 from pathlib import Path
@@ -10,10 +11,11 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
-from runin import histories
+from runin import analytic, histories
 from runin.models.rolling import solve as rolling
 from runin.resolve import resolve
 from runin.solver_io import Control
+from runin.units import to_solver
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -88,3 +90,36 @@ def gather(inputs, outputs) -> tuple[pd.DataFrame, pd.DataFrame]:
     table.to_csv(outputs.table, index=False)
     profiles.to_csv(outputs.profiles, index=False, float_format="%.6g")
     return table, profiles
+
+
+def line_rolling_case(settings: dict, ratio: float, tractive: dict | None = None) -> tuple[dict, dict, dict]:
+    """(case, derived, hertz) of a rigid cylinder rolling over an elastic-perfectly plastic
+    block at the Hertz peak pressure p0 = ratio k (k = sigma_Y / sqrt 3), frictionless or,
+    with `tractive` (friction, traction_ratio and any of the keys below for its runs), holding
+    Q = traction_ratio P under Coulomb friction. settings: the cylinder and block depth of
+    `scenario`, the `material` block (no hardening), `passes`, `elements` per Hertz half width
+    a, steps of `step_fraction` a over a lead-in and a track of `lead_in_half_widths` and
+    `track_half_widths` a. hertz: the force [N/mm], a [mm] and p0 [MPa] (Johnson, Contact
+    Mechanics, 1985, eq. 4.43-4.44: F' = pi R p0^2 / E*, a = 2 R p0 / E*)."""
+    material = settings["material"]
+    settings = {**settings, **(tractive or {})}
+    if material.get("hardening", "none") != "none":
+        raise ValueError(f"line rolling: expected an elastic-perfectly plastic material, got hardening "
+                         f"{material['hardening']!r}")
+    R = to_solver(shipped(settings["scenario"])["geometry"]["radius"], "length")
+    E, nu = to_solver(material["E"], "stress"), float(material["nu"])
+    E_star = analytic.contact_modulus(E, nu)
+    p0 = ratio * to_solver(material["yield_stress"], "stress") / math.sqrt(3.0)
+    force = math.pi * R * p0**2 / E_star
+    hertz = analytic.hertz_line(force, R, E_star, nu)
+    a = hertz.half_width
+    motion = {"rolling_distance": f"{settings['track_half_widths'] * a} mm",
+              "lead_in_distance": f"{settings['lead_in_half_widths'] * a} mm"}
+    load, friction = {"normal_force": f"{force} N/mm"}, {}
+    if tractive:
+        load["traction_ratio"], friction["friction"] = tractive["traction_ratio"], tractive["friction"]
+    case, derived = scenario_case(settings["scenario"], load, "full", material=material, motion=motion,
+                                  passes=settings["passes"], solver={"tolerance": 1.0e-6}, **friction,
+                                  mesh={"contact_size": f"{a / settings['elements']} mm", "grading": 0.2})
+    case["solver"]["rolling_step_fraction"] = settings["step_fraction"] * a / derived["contact_size_estimate"]
+    return case, derived, {"force_N_per_mm": force, "half_width_mm": a, "p0_MPa": hertz.max_pressure}

@@ -30,7 +30,6 @@ This job (rule rolling_shakedown_row) rolls one ratio; rule rolling_shakedown
 Units: mm, N/mm, MPa; depths in a.
 """
 
-import math
 import time
 from pathlib import Path
 
@@ -41,40 +40,10 @@ from runin import analytic, histories
 from runin.models.rolling import solve as rolling
 from runin.models.rolling.plastic_depth import element_fields
 from runin.shakedown import expected, verdict
-from runin.studies import scenario_case, shipped
-from runin.units import to_solver
+from runin.studies import line_rolling_case
 
 #: The depth of the profiles [a]: the plastic zone of p0 = 5 k reaches about 2 a.
 PROFILE_DEPTH = 2.0
-
-
-def run_case(settings: dict, ratio: float, traction: bool = False) -> tuple[dict, dict, dict]:
-    """(case, derived, hertz) of the run at p0 = ratio k, frictionless or with the study's
-    traction block: the force [N/mm] and the Hertz half width a [mm] and peak pressure [MPa]
-    it gives."""
-    material = settings["material"]
-    tractive = settings["traction"] if traction else {}
-    settings = {**settings, **tractive}
-    if material.get("hardening", "none") != "none":
-        raise ValueError(f"rolling_shakedown: expected an elastic-perfectly plastic material, got hardening "
-                         f"{material['hardening']!r}")
-    R = to_solver(shipped(settings["scenario"])["geometry"]["radius"], "length")
-    E, nu = to_solver(material["E"], "stress"), float(material["nu"])
-    E_star = analytic.contact_modulus(E, nu)
-    p0 = ratio * to_solver(material["yield_stress"], "stress") / math.sqrt(3.0)
-    force = math.pi * R * p0**2 / E_star
-    hertz = analytic.hertz_line(force, R, E_star, nu)
-    a = hertz.half_width
-    motion = {"rolling_distance": f"{settings['track_half_widths'] * a} mm",
-              "lead_in_distance": f"{settings['lead_in_half_widths'] * a} mm"}
-    load, friction = {"normal_force": f"{force} N/mm"}, {}
-    if traction:
-        load["traction_ratio"], friction["friction"] = tractive["traction_ratio"], tractive["friction"]
-    case, derived = scenario_case(settings["scenario"], load, "full", material=material, motion=motion,
-                                  passes=settings["passes"], solver={"tolerance": 1.0e-6}, **friction,
-                                  mesh={"contact_size": f"{a / settings['elements']} mm", "grading": 0.2})
-    case["solver"]["rolling_step_fraction"] = settings["step_fraction"] * a / derived["contact_size_estimate"]
-    return case, derived, {"force_N_per_mm": force, "half_width_mm": a, "p0_MPa": hertz.max_pressure}
 
 
 def depth_profiles(vtu: Path, window: tuple[float, float], a: float, bin_fraction: float) -> pd.DataFrame:
@@ -108,7 +77,7 @@ def surface_shift(folder: Path, steps: list[int], window: tuple[float, float]) -
 def roll(settings: dict, ratio: float, folder: Path, traction: bool = False) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Roll the run at p0 = ratio k in `folder` (with the study's traction block where
     `traction`): its rows (one per pass) and depth profiles."""
-    case, derived, hertz = run_case(settings, ratio, traction)
+    case, derived, hertz = line_rolling_case(settings, ratio, settings["traction"] if traction else None)
     coefficient = case["load"].get("traction_ratio", 0.0)
     start = time.perf_counter()
     rolling.solve(case, derived, folder, folder / "freefem.log")
