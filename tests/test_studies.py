@@ -91,6 +91,21 @@ def test_quick_solve_scaling_runs(tmp_path):
     assert (tmp_path / "studies_quick" / "solve_scaling.png").stat().st_size > 0
 
 
+def test_quick_friction_steps_rolls_the_same_mesh_with_and_without_friction(tmp_path):
+    """The friction step study's quick configuration (p0 = 1.5 k, one pass): the table of
+    benchmarks/friction_steps.csv, a frictionless and a tractive run on the same mesh and track,
+    both elastic, the tractive one holding its traction with the step time ratio reported."""
+    table = tmp_path / "studies_quick" / "friction_steps.csv"
+    snakemake(tmp_path, str(table))
+    found = pd.read_csv(table)
+    assert list(found.columns) == list(pd.read_csv(ROOT / "benchmarks" / "friction_steps.csv").columns)
+    assert list(found["friction"]) == [0.0, 0.6] and list(found["traction_ratio"]) == [0.0, 0.3]
+    assert found["dofs"].nunique() == 1 and found["rolling_steps"].nunique() == 1 and found["rolling_steps"].iloc[0] > 0
+    assert (found["max_eq_plastic_strain"] == 0.0).all() and (found["newton_iterations_per_step"] == 1.0).all()
+    ratio = found["seconds_per_step"].iloc[1] / found["seconds_per_step"].iloc[0]
+    assert found["to_frictionless"].iloc[1] == pytest.approx(ratio, rel=1e-12) and pd.isna(found["to_frictionless"].iloc[0])
+
+
 @pytest.mark.slow
 def test_quick_steadiness_study_changes_one_thing_per_run(tmp_path):
     """The quick set's three runs: the force-controlled run rolls at the force the
