@@ -77,6 +77,16 @@ def roll_pass(case: dict, derived: dict,
         return first, steps, surface, histories.read_info(run)["ndof"], wall
 
 
+def rolled_steps(case: dict, derived: dict) -> tuple[pd.DataFrame, dict, dict, dict]:
+    """Roll `case` in a scratch folder: its steps (steps.tsv), the solver's own profile
+    (solver_profile.txt), its info.txt and rolling.solve's timing [s]."""
+    with tempfile.TemporaryDirectory() as folder:
+        run = Path(folder)
+        timing = rolling.solve(case, derived, run, run / "freefem.log")
+        steps = pd.read_csv(run / "steps.tsv", sep="\t")
+        return steps, histories.read_solver_profile(run), histories.read_info(run), timing
+
+
 def rows(files: list[str]) -> pd.DataFrame:
     """The one-row tables of a study's jobs, in the order given."""
     return pd.concat([pd.read_csv(file) for file in files], ignore_index=True)

@@ -11,24 +11,15 @@ factorisations and compliance seconds of the solver's profile, the largest plast
 per tractive run the ratio of its mean step time to the frictionless one's. Writes
 friction_steps.csv. Units: seconds, N/mm.
 """
-import tempfile
-from pathlib import Path
-
 import pandas as pd
 
-from runin import histories
-from runin.models.rolling import solve as rolling
-from runin.studies import line_rolling_case
+from runin.studies import line_rolling_case, rolled_steps
 
 
 def measure(settings: dict, ratio: float, tractive: dict | None) -> dict:
     """Roll the case at p0 = ratio k (tractive: friction and traction_ratio, or None): its row."""
     case, derived, hertz = line_rolling_case(settings, ratio, tractive)
-    with tempfile.TemporaryDirectory() as folder:
-        run = Path(folder)
-        rolling.solve(case, derived, run, run / "freefem.log")
-        steps = pd.read_csv(run / "steps.tsv", sep="\t")
-        profile, info = histories.read_solver_profile(run), histories.read_info(run)
+    steps, profile, info, _ = rolled_steps(case, derived)
     moved = steps[steps["counterface_x_mm"].diff().abs() > 0]
     return {"p0_to_k": ratio, "friction": (tractive or {}).get("friction", 0.0),
             "traction_ratio": (tractive or {}).get("traction_ratio", 0.0), "force_N_per_mm": hertz["force_N_per_mm"],

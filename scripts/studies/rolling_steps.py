@@ -7,26 +7,15 @@ Rolls each omega* of config/studies.yaml over a track of `half_widths` contact h
 seconds per rolling step, Newton iterations, FreeFEM time [s] and the solver's own CPU
 profile (solver_profile.txt: counters, and CPU seconds).
 """
-import tempfile
-from pathlib import Path
-
 import pandas as pd
 
-from runin import histories
-from runin.models.rolling import solve as rolling
 from runin.solver_io import Control
-from runin.studies import smooth_case
+from runin.studies import rolled_steps, smooth_case
 
 
 def measure(ratio: float, half_widths: float) -> dict:
     """One pass at omega* = `ratio` over `half_widths` contact half widths: the row."""
-    case, derived = smooth_case(ratio, half_widths)
-    with tempfile.TemporaryDirectory() as folder:
-        run = Path(folder)
-        timing = rolling.solve(case, derived, run, run / "freefem.log")
-        steps = pd.read_csv(run / "steps.tsv", sep="\t")
-        profile = histories.read_solver_profile(run)
-        info = histories.read_info(run)
+    steps, profile, info, timing = rolled_steps(*smooth_case(ratio, half_widths))
     moving = steps[(steps["control"] != Control.LIFT_OFF)
                    & (steps["counterface_x_mm"] != steps["counterface_x_mm"].iloc[0])]
     row = {"interference_ratio": ratio, "dofs": info["ndof"], "rolling_steps": len(moving),
